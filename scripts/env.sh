@@ -1,0 +1,16 @@
+# Sourced by every mrobot script: puts Debian's python3 first on PATH (a pyenv or venv
+# python3 lacks catkin_pkg/rospy) and sets the workspace paths. Safe to source twice.
+MROBOT_WS="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export MROBOT_WS
+case ":$PATH:" in
+  /usr/bin:*) ;;
+  *) export PATH="/usr/bin:/bin:$PATH" ;;
+esac
+unset PYTHONHOME PYTHONPATH VIRTUAL_ENV PYENV_VERSION
+export PYTHON_EXECUTABLE=/usr/bin/python3
+export ROS_HOME="${ROS_HOME:-$MROBOT_WS/build/ros_home}"
+export ROS_LOG_DIR="${ROS_LOG_DIR:-$ROS_HOME/log}"
+mrobot_source_devel() {
+  # shellcheck disable=SC1091
+  set +u; source "$MROBOT_WS/devel/setup.bash"; set -u 2>/dev/null || true
+}

@@ -1,0 +1,21 @@
+cmake_minimum_required(VERSION 3.10)
+project(mrobot_msgs)
+
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
+
+add_message_files(FILES
+  Waypoint.msg
+  WaypointList.msg
+  TargetFootprint.msg
+  CellDetection.msg
+  RangeMeasurement.msg
+  TargetEstimate.msg
+  MissionStatus.msg
+)
+add_service_files(FILES
+  SetWaypoints.srv
+  ResetVehicle.srv
+)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs)
