@@ -1,0 +1,155 @@
+#!/usr/bin/env python3
+"""Recomputes a mission's metrics and plots from its rosbag alone (no master, no mrobot).
+
+Usage: bag_report.py MISSION.bag [--out DIR]
+Writes DIR/<bag stem>_report.md (metrics table), DIR/<bag stem>_paths.png and a
+mission-specific plot (survey: UUV dead-reckoning error and USV distances; search: belief
+entropy reduction over time; tracking: target error over time). The mission type is read
+from /mrobot/status, or guessed from the topics present.
+"""
+import argparse
+import math
+import os
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import rosbag  # noqa: E402
+
+
+def odom_series(bag, topic):
+    t, x, y, z = [], [], [], []
+    for _, m, _ in bag.read_messages(topics=[topic]):
+        t.append(m.header.stamp.to_sec())
+        p = m.pose.pose.position
+        x.append(p.x), y.append(p.y), z.append(p.z)
+    return np.array(t), np.array(x), np.array(y), np.array(z)
+
+
+def path_length(x, y):
+    return float(np.sum(np.hypot(np.diff(x), np.diff(y)))) if len(x) > 1 else 0.0
+
+
+def interp(t_src, v_src, t):
+    return np.interp(t, t_src, v_src) if len(t_src) else np.full(len(t), np.nan)
+
+
+def entropy_bits(p):
+    p = np.clip(p, 1e-12, 1 - 1e-12)
+    return -(p * np.log2(p) + (1 - p) * np.log2(1 - p))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("bag")
+    ap.add_argument("--out", default="")
+    a = ap.parse_args()
+    if not os.path.isfile(a.bag):
+        print("bag_report: no such bag file: %s" % a.bag, file=sys.stderr)
+        return 2
+    out = a.out or os.path.dirname(os.path.abspath(a.bag))
+    os.makedirs(out, exist_ok=True)
+    stem = os.path.splitext(os.path.basename(a.bag))[0]
+    try:
+        bag = rosbag.Bag(a.bag)
+    except Exception as e:  # rosbag raises several types for damaged files
+        print("bag_report: cannot read %s: %s" % (a.bag, e), file=sys.stderr)
+        return 2
+    topics = bag.get_type_and_topic_info().topics
+    status = [m for _, m, _ in bag.read_messages(topics=["/mrobot/status"])]
+    mission = status[-1].mission if status else (
+        "tracking" if "/tracking/estimate" in topics else
+        "search" if "/search/belief" in topics else "survey")
+    rows = [("bag", os.path.basename(a.bag)), ("mission", mission),
+            ("duration (sim) [s]", "%.1f" % (bag.get_end_time() - bag.get_start_time()))]
+    if status:
+        s = status[-1]
+        rows += [("final state", s.state), ("progress", "%.0f %%" % (100 * s.progress)),
+                 ("replans", str(s.replans)), ("status message", s.message)]
+
+    vehicles = sorted({t.rsplit("/", 1)[0].strip("/") for t in topics if t.endswith("/odom")})
+    fig, ax = plt.subplots(figsize=(7, 6))
+    series = {}
+    for v in vehicles:
+        series[v] = odom_series(bag, "/%s/odom" % v)
+        t, x, y, _ = series[v]
+        if len(x):
+            ax.plot(x, y, label=v)
+            ax.plot(x[-1], y[-1], "o", color=ax.lines[-1].get_color())
+            rows.append(("%s distance travelled [m]" % v, "%.1f" % path_length(x, y)))
+    if mission == "tracking":
+        est = [(m.header.stamp.to_sec(), m.position.x, m.position.y)
+               for _, m, _ in bag.read_messages(topics=["/tracking/estimate"])]
+        if est:
+            e = np.array(est)
+            ax.plot(e[:, 1], e[:, 2], "k.", ms=2, label="estimate")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x east [m]"), ax.set_ylabel("y north [m]"), ax.grid(True), ax.legend()
+    ax.set_title("%s: paths (from %s)" % (mission, os.path.basename(a.bag)))
+    fig.savefig(os.path.join(out, stem + "_paths.png"), dpi=110)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(8, 4))
+    if mission == "survey" and "uuv" in series:
+        t, x, y, _ = series["uuv"]
+        te, xe, ye, _ = odom_series(bag, "/uuv/odom_estimate")
+        if len(te) and len(t):
+            err = np.hypot(interp(te, xe, t) - x, interp(te, ye, t) - y)
+            ax.plot(t - t[0], err, label="UUV dead-reckoning error")
+            rows += [("UUV DR error mean [m]", "%.2f" % np.nanmean(err)),
+                     ("UUV DR error max [m]", "%.2f" % np.nanmax(err))]
+        if "usv" in series:
+            tu, xu, yu, _ = series["usv"]
+            d = np.hypot(interp(tu, xu, t) - x, interp(tu, yu, t) - y)
+            ax.plot(t - t[0], d, label="USV-UUV distance")
+            rows.append(("USV-UUV distance max [m]", "%.1f" % np.nanmax(d)))
+        ax.set_ylabel("[m]")
+    elif mission == "search":
+        ts, info = [], []
+        h0 = None
+        for _, m, _ in bag.read_messages(topics=["/search/belief"]):
+            p = np.array(m.data, dtype=float) / 100.0
+            h = float(np.sum(entropy_bits(p)))
+            h0 = h if h0 is None else h0
+            ts.append(m.header.stamp.to_sec()), info.append(h0 - h)
+        if ts:
+            ax.plot(np.array(ts) - ts[0], info, label="belief entropy reduction")
+            rows.append(("belief entropy reduction [bit] (1 % quantised grid)", "%.2f" % info[-1]))
+        if status:
+            rows += [("info_bits reported [bit]", "%.2f" % status[-1].info_bits),
+                     ("energy / budget", "%.0f / %.0f" % (status[-1].energy, status[-1].energy_budget))]
+        ax.set_ylabel("[bit]")
+    elif mission == "tracking" and "target" in series:
+        est = [(m.header.stamp.to_sec(), m.position.x, m.position.y)
+               for _, m, _ in bag.read_messages(topics=["/tracking/estimate"])]
+        t, x, y, _ = series["target"]
+        if est and len(t):
+            e = np.array(est)
+            grid = np.arange(math.ceil(e[0, 0]), e[-1, 0], 1.0)  # each second, as the thesis
+            err = np.hypot(interp(e[:, 0], e[:, 1], grid) - interp(t, x, grid),
+                           interp(e[:, 0], e[:, 2], grid) - interp(t, y, grid))
+            ax.plot(grid - grid[0], err, label="estimate error")
+            rows += [("RMSE (1 s samples) [m]", "%.2f" % math.sqrt(np.nanmean(err ** 2))),
+                     ("estimates", str(len(est)))]
+        ax.set_ylabel("[m]")
+    ax.set_xlabel("sim time [s]"), ax.grid(True)
+    if ax.lines:
+        ax.legend()
+    fig.savefig(os.path.join(out, stem + "_%s.png" % mission), dpi=110)
+    plt.close(fig)
+    bag.close()
+
+    with open(os.path.join(out, stem + "_report.md"), "w") as f:
+        f.write("# %s mission report (recomputed from the bag)\n\n| metric | value |\n|---|---|\n" % mission)
+        for k, v in rows:
+            f.write("| %s | %s |\n" % (k, v))
+        f.write("\n![paths](%s_paths.png)\n![%s](%s_%s.png)\n" % (stem, mission, stem, mission))
+    for k, v in rows:
+        print("%-45s %s" % (k, v))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

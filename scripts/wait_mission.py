@@ -1,0 +1,59 @@
+#!/usr/bin/env python3
+"""Waits until the mrobot mission reports COMPLETE (or FAILED) on /mrobot/status.
+
+Usage: wait_mission.py [--timeout WALL_S] [--json OUT.json]
+Exit 0 on COMPLETE, 1 on FAILED, 2 on timeout (the last status is printed either way).
+"""
+import argparse
+import json
+import sys
+import time
+
+import rospy
+from mrobot_msgs.msg import MissionStatus
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--timeout", type=float, default=600.0, help="wall-clock seconds")
+    ap.add_argument("--json", default="", help="write the final status here")
+    ap.add_argument("--topic", default="/mrobot/status")
+    a = ap.parse_args(rospy.myargv()[1:])
+    rospy.init_node("wait_mission", anonymous=True, disable_signals=True)
+    last = {}
+
+    def cb(m):
+        last["msg"] = m
+
+    rospy.Subscriber(a.topic, MissionStatus, cb)
+    t0 = time.time()
+    rc = 2
+    shown = ""
+    while time.time() - t0 < a.timeout:
+        m = last.get("msg")
+        if m is not None:
+            line = "%s %s %.0f%% %s" % (m.mission, m.state, 100.0 * m.progress, m.message)
+            if line != shown:
+                print("wait_mission: " + line, flush=True)
+                shown = line
+            if m.state in ("COMPLETE", "FAILED"):
+                rc = 0 if m.state == "COMPLETE" else 1
+                break
+        time.sleep(0.2)
+    m = last.get("msg")
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump({} if m is None else {
+                "mission": m.mission, "state": m.state, "progress": m.progress,
+                "waypoint_index": m.waypoint_index, "waypoint_count": m.waypoint_count,
+                "replans": m.replans, "info_bits": m.info_bits, "energy": m.energy,
+                "energy_budget": m.energy_budget, "error_m": m.error_m,
+                "message": m.message, "wall_s": time.time() - t0,
+                "sim_time_s": m.header.stamp.to_sec()}, f, indent=2)
+    if rc == 2:
+        print("wait_mission: timeout after %.0f s" % a.timeout, file=sys.stderr)
+    return rc
+
+
+if __name__ == "__main__":
+    sys.exit(main())

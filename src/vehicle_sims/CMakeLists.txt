@@ -1,0 +1,97 @@
+cmake_minimum_required(VERSION 3.10)
+project(vehicle_sims)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS
+  geometry_msgs mrobot_msgs nav_msgs roscpp rosgraph_msgs std_msgs tf2_ros xmlrpcpp)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS geometry_msgs mrobot_msgs nav_msgs roscpp rosgraph_msgs std_msgs tf2_ros xmlrpcpp
+  DEPENDS EIGEN3
+)
+
+set(VS_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+
+# ROS-free core (no roscpp).
+add_library(${PROJECT_NAME}_core
+  src/config.cpp
+  src/dead_reckoning.cpp
+  src/target_vehicle.cpp
+  src/uav.cpp
+  src/unicycle.cpp
+  src/usv.cpp
+  src/uuv.cpp
+  src/vehicle.cpp
+  src/world.cpp
+)
+target_compile_options(${PROJECT_NAME}_core PRIVATE ${VS_WARNINGS})
+set_target_properties(${PROJECT_NAME}_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ROS glue (parameter loading, message conversion, the node class); not exported.
+add_library(${PROJECT_NAME}_ros
+  src/ros/param_loader.cpp
+  src/ros/vehicle_sim_ros.cpp
+)
+target_include_directories(${PROJECT_NAME}_ros PRIVATE src)
+target_compile_options(${PROJECT_NAME}_ros PRIVATE ${VS_WARNINGS})
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+
+add_executable(vehicle_sim_node nodes/vehicle_sim_node.cpp)
+target_include_directories(vehicle_sim_node PRIVATE src)
+target_compile_options(vehicle_sim_node PRIVATE ${VS_WARNINGS})
+target_link_libraries(vehicle_sim_node ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+
+add_executable(sim_clock_node nodes/sim_clock_node.cpp)
+target_compile_options(sim_clock_node PRIVATE ${VS_WARNINGS})
+target_link_libraries(sim_clock_node ${catkin_LIBRARIES})
+add_dependencies(sim_clock_node ${catkin_EXPORTED_TARGETS})
+
+add_executable(sim_benchmark bench/sim_benchmark.cpp)
+target_compile_options(sim_benchmark PRIVATE ${VS_WARNINGS})
+target_link_libraries(sim_benchmark ${PROJECT_NAME}_core)
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS sim_benchmark sim_clock_node vehicle_sim_node
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/
+  DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(test_core_models
+    test/test_config.cpp
+    test/test_dead_reckoning.cpp
+    test/test_kinematics.cpp
+    test/test_target.cpp
+    test/test_world.cpp
+    test/test_main.cpp)
+  target_compile_options(test_core_models PRIVATE ${VS_WARNINGS})
+  target_link_libraries(test_core_models ${PROJECT_NAME}_core)
+
+  catkin_add_gtest(test_param_loader test/test_param_loader.cpp test/test_main.cpp)
+  target_include_directories(test_param_loader PRIVATE src)
+  target_compile_options(test_param_loader PRIVATE ${VS_WARNINGS})
+  target_link_libraries(test_param_loader ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+
+  add_rostest(test/uuv_waypoint.test)
+  add_rostest(test/sim_clock_rate.test)
+  add_rostest(test/config_validation.test)
+  add_rostest(test/usv_heading.test)
+endif()

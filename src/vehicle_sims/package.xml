@@ -1,0 +1,27 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>vehicle_sims</name>
+  <version>0.1.0</version>
+  <description>Kinematic simulators of the mrobot vehicles (UUV with dead reckoning, USV, quadrotor UAV, scripted target), a ROS-free core library with a lockstep World harness, one ROS node per vehicle and a /clock publisher.</description>
+  <maintainer email="mrobot@example.org">mrobot developers</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>roscpp</depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>tf2_ros</depend>
+  <depend>mrobot_msgs</depend>
+  <depend>xmlrpcpp</depend>
+  <depend>eigen</depend>
+
+  <exec_depend>rosparam</exec_depend>
+
+  <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>roslib</test_depend>
+</package>

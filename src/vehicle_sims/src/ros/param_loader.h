@@ -1,0 +1,36 @@
+#pragma once
+/**
+ * @file param_loader.h
+ * Parameter-server (XmlRpc) -> config for vehicle_sim_node. Starts from the struct
+ * defaults, overlays the given keys, rejects unknown keys and validates. Every error is a
+ * std::invalid_argument whose message names the parameter (dotted path, e.g.
+ * "uuv.cruise_speed_mps must be > 0 (got -1)").
+ */
+#include <string>
+
+#include <xmlrpcpp/XmlRpcValue.h>
+
+#include "vehicle_sims/config.h"
+
+namespace vehicle_sims {
+
+/** Settings of one vehicle_sim_node. */
+struct NodeConfig {
+  VehicleConfig vehicle;
+  double step_s = 0.1;             ///< [s] sim-time period of the stepping timer
+  double publish_period_s = 0.0;   ///< [s] odom/tf period; 0 = every step
+  double path_period_s = 1.0;      ///< [s] path sample + publish period
+  int path_max_poses = 10000;      ///< oldest poses are dropped beyond this
+  std::string frame_id = "map";    ///< world frame
+  /** Throws std::invalid_argument naming the bad field. */
+  void validate() const;
+};
+
+/**
+ * Parse the private parameter namespace of the node (an XmlRpc struct).
+ * Required: `name`, `type`. See config/vehicles/uuv.yaml (and usv, uav, target) for all keys.
+ * @throws std::invalid_argument naming the missing / mistyped / unknown / invalid parameter.
+ */
+NodeConfig parseNodeConfig(const XmlRpc::XmlRpcValue& params);
+
+}  // namespace vehicle_sims

@@ -1,0 +1,292 @@
+#include "ros/vehicle_sim_ros.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+
+namespace vehicle_sims {
+
+namespace {
+
+geometry_msgs::Quaternion yawToQuat(double yaw) {
+  geometry_msgs::Quaternion q;
+  q.w = std::cos(0.5 * yaw);
+  q.z = std::sin(0.5 * yaw);
+  q.x = q.y = 0.0;
+  return q;
+}
+
+nav_msgs::Odometry toOdom(const Pose& p, const Twist& t, const ros::Time& stamp, const std::string& frame,
+                          const std::string& child) {
+  nav_msgs::Odometry o;
+  o.header.stamp = stamp;
+  o.header.frame_id = frame;
+  o.child_frame_id = child;
+  o.pose.pose.position.x = p.x;
+  o.pose.pose.position.y = p.y;
+  o.pose.pose.position.z = p.z;
+  o.pose.pose.orientation = yawToQuat(p.yaw);
+  // nav_msgs/Odometry twist is expressed in the child (body) frame.
+  const double c = std::cos(p.yaw), s = std::sin(p.yaw);
+  o.twist.twist.linear.x = c * t.vx + s * t.vy;
+  o.twist.twist.linear.y = -s * t.vx + c * t.vy;
+  o.twist.twist.linear.z = t.vz;
+  o.twist.twist.angular.z = t.yaw_rate;
+  return o;
+}
+
+bool finite(const geometry_msgs::Point& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+}  // namespace
+
+Waypoint fromMsg(const mrobot_msgs::Waypoint& m, const std::string& vehicle, const std::string& frame_id,
+                 const std::string& field) {
+  if (!m.vehicle.empty() && m.vehicle != vehicle)
+    throw std::invalid_argument(field + ".vehicle is '" + m.vehicle + "', this simulator is '" + vehicle + "'");
+  if (!m.header.frame_id.empty() && m.header.frame_id != frame_id)
+    throw std::invalid_argument(field + ".header.frame_id is '" + m.header.frame_id + "', only '" + frame_id +
+                                "' is supported");
+  Waypoint w;
+  w.x = m.position.x;
+  w.y = m.position.y;
+  w.z = m.position.z;
+  w.acceptance_radius_m = m.acceptance_radius_m;
+  w.speed_mps = m.speed_mps;
+  w.index = m.index;
+  w.photo = m.photo;
+  requireFinite(w.x, field + ".position.x");
+  requireFinite(w.y, field + ".position.y");
+  requireFinite(w.z, field + ".position.z");
+  requireFinite(w.acceptance_radius_m, field + ".acceptance_radius_m");
+  requireFinite(w.speed_mps, field + ".speed_mps");
+  return w;
+}
+
+VehicleSimRos::VehicleSimRos(ros::NodeHandle nh, const NodeConfig& config)
+    : nh_(nh), cfg_(config), vehicle_(makeVehicle(config.vehicle)), child_frame_(config.vehicle.name + "/base_link") {
+  usv_speed_cmd_mps_ = cfg_.vehicle.usv.cruise_speed_mps;
+  path_.header.frame_id = cfg_.frame_id;
+
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 20);
+  est_pub_ = nh_.advertise<nav_msgs::Odometry>("odom_estimate", 20);
+  path_pub_ = nh_.advertise<nav_msgs::Path>("path", 1, true);
+  reached_pub_ = nh_.advertise<mrobot_msgs::Waypoint>("waypoint_reached", 50);
+  wp_sub_ = nh_.subscribe("waypoint", 10, &VehicleSimRos::waypointCb, this);
+  wps_sub_ = nh_.subscribe("waypoints", 10, &VehicleSimRos::waypointsCb, this);
+  range_sub_ = nh_.subscribe("range_fix", 50, &VehicleSimRos::rangeFixCb, this);
+  set_wps_srv_ = nh_.advertiseService("set_waypoints", &VehicleSimRos::setWaypointsSrv, this);
+  reset_srv_ = nh_.advertiseService("reset", &VehicleSimRos::resetSrv, this);
+  if (vehicle_->type() == VehicleType::Usv) {
+    heading_sub_ = nh_.subscribe("cmd_heading", 10, &VehicleSimRos::headingCb, this);
+    cmd_vel_sub_ = nh_.subscribe("cmd_vel", 10, &VehicleSimRos::cmdVelCb, this);
+  }
+  timer_ = nh_.createTimer(ros::Duration(cfg_.step_s), &VehicleSimRos::onTimer, this);
+  ROS_INFO_STREAM("vehicle_sim_node: " << toString(vehicle_->type()) << " '" << vehicle_->name() << "' at ("
+                                       << vehicle_->truePose().x << ", " << vehicle_->truePose().y << ", "
+                                       << vehicle_->truePose().z << "), step " << cfg_.step_s << " s");
+}
+
+void VehicleSimRos::onTimer(const ros::TimerEvent&) {
+  const ros::Time now = ros::Time::now();
+  if (now.isZero()) return;
+  const ros::Duration step(cfg_.step_s);
+  if (!started_ || now + step < stepped_to_) {
+    if (started_) ROS_WARN_STREAM("vehicle_sim_node " << vehicle_->name() << ": time jumped backwards, restarting the clock");
+    started_ = true;
+    stepped_to_ = now;
+    last_publish_ = ros::Time(0);
+    last_path_ = ros::Time(0);
+    publishState(now);
+    samplePath(now);
+    return;
+  }
+  constexpr int kMaxSteps = 100000;
+  int n = 0;
+  while (stepped_to_ + step <= now + ros::Duration(1e-6) && n < kMaxSteps) {
+    vehicle_->step(cfg_.step_s);
+    stepped_to_ += step;
+    ++n;
+    if (vehicle_->pendingReachedEvents() > 0) publishReached(stepped_to_);
+    if ((stepped_to_ - last_path_).toSec() >= cfg_.path_period_s - 1e-9) samplePath(stepped_to_);
+  }
+  if (n == kMaxSteps) {
+    ROS_WARN_STREAM_THROTTLE(5.0, "vehicle_sim_node " << vehicle_->name() << ": fell behind, skipping to now");
+    stepped_to_ = now;
+  }
+  if (n > 0 && (stepped_to_ - last_publish_).toSec() >= cfg_.publish_period_s - 1e-9) publishState(stepped_to_);
+}
+
+void VehicleSimRos::publishState(const ros::Time& stamp) {
+  last_publish_ = stamp;
+  const Pose truth = vehicle_->truePose();
+  odom_pub_.publish(toOdom(truth, vehicle_->trueTwist(), stamp, cfg_.frame_id, child_frame_));
+  nav_msgs::Odometry est =
+      toOdom(vehicle_->estimatedPose(), vehicle_->estimatedTwist(), stamp, cfg_.frame_id, child_frame_);
+  if (const auto* uuv = dynamic_cast<const Uuv*>(vehicle_.get())) {
+    const Eigen::Matrix2d& P = uuv->estimateCovariance();
+    est.pose.covariance[0] = P(0, 0);
+    est.pose.covariance[1] = P(0, 1);
+    est.pose.covariance[6] = P(1, 0);
+    est.pose.covariance[7] = P(1, 1);
+  }
+  est_pub_.publish(est);
+
+  geometry_msgs::TransformStamped tf;
+  tf.header.stamp = stamp;
+  tf.header.frame_id = cfg_.frame_id;
+  tf.child_frame_id = child_frame_;
+  tf.transform.translation.x = truth.x;
+  tf.transform.translation.y = truth.y;
+  tf.transform.translation.z = truth.z;
+  tf.transform.rotation = yawToQuat(truth.yaw);
+  tf_.sendTransform(tf);
+}
+
+void VehicleSimRos::samplePath(const ros::Time& stamp) {
+  last_path_ = stamp;
+  geometry_msgs::PoseStamped ps;
+  ps.header.stamp = stamp;
+  ps.header.frame_id = cfg_.frame_id;
+  const Pose p = vehicle_->truePose();
+  ps.pose.position.x = p.x;
+  ps.pose.position.y = p.y;
+  ps.pose.position.z = p.z;
+  ps.pose.orientation = yawToQuat(p.yaw);
+  path_.poses.push_back(ps);
+  if (path_.poses.size() > static_cast<std::size_t>(cfg_.path_max_poses))
+    path_.poses.erase(path_.poses.begin(), path_.poses.begin() + (path_.poses.size() - cfg_.path_max_poses));
+  path_.header.stamp = stamp;
+  path_pub_.publish(path_);
+}
+
+void VehicleSimRos::publishReached(const ros::Time& stamp) {
+  for (const WaypointReached& e : vehicle_->takeReachedEvents()) {
+    mrobot_msgs::Waypoint m;
+    m.header.stamp = stamp;
+    m.header.frame_id = cfg_.frame_id;
+    m.vehicle = vehicle_->name();
+    m.index = e.waypoint.index;
+    m.position.x = e.waypoint.x;
+    m.position.y = e.waypoint.y;
+    m.position.z = e.waypoint.z;
+    m.acceptance_radius_m = e.waypoint.acceptance_radius_m;
+    m.speed_mps = e.waypoint.speed_mps;
+    m.photo = e.waypoint.photo;
+    reached_pub_.publish(m);
+    ROS_DEBUG_STREAM(vehicle_->name() << " reached waypoint " << e.waypoint.index);
+  }
+}
+
+std::string VehicleSimRos::applyList(const mrobot_msgs::WaypointList& list) {
+  try {
+    if (!list.vehicle.empty() && list.vehicle != vehicle_->name())
+      throw std::invalid_argument("vehicle is '" + list.vehicle + "', this simulator is '" + vehicle_->name() + "'");
+    std::vector<Waypoint> wps;
+    wps.reserve(list.waypoints.size());
+    for (std::size_t i = 0; i < list.waypoints.size(); ++i)
+      wps.push_back(fromMsg(list.waypoints[i], vehicle_->name(), cfg_.frame_id, "waypoints[" + std::to_string(i) + "]"));
+    vehicle_->setWaypoints(std::move(wps));
+    return "";
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+}
+
+void VehicleSimRos::waypointCb(const mrobot_msgs::Waypoint::ConstPtr& msg) {
+  mrobot_msgs::WaypointList l;
+  l.waypoints.push_back(*msg);
+  const std::string err = applyList(l);
+  if (!err.empty()) ROS_WARN_STREAM(vehicle_->name() << ": rejected waypoint: " << err);
+}
+
+void VehicleSimRos::waypointsCb(const mrobot_msgs::WaypointList::ConstPtr& msg) {
+  const std::string err = applyList(*msg);
+  if (!err.empty()) ROS_WARN_STREAM(vehicle_->name() << ": rejected waypoint list: " << err);
+}
+
+bool VehicleSimRos::setWaypointsSrv(mrobot_msgs::SetWaypoints::Request& req, mrobot_msgs::SetWaypoints::Response& res) {
+  const std::string err = applyList(req.waypoints);
+  res.accepted = err.empty();
+  res.message = err.empty() ? "accepted " + std::to_string(req.waypoints.waypoints.size()) + " waypoints" : err;
+  if (!err.empty()) ROS_WARN_STREAM(vehicle_->name() << ": set_waypoints rejected: " << err);
+  return true;
+}
+
+bool VehicleSimRos::resetSrv(mrobot_msgs::ResetVehicle::Request& req, mrobot_msgs::ResetVehicle::Response& res) {
+  const auto& q = req.pose.orientation;
+  const double qn = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+  if (!finite(req.pose.position) || !std::isfinite(qn) || qn < 1e-9) {
+    res.accepted = false;
+    res.message = "pose: position must be finite and orientation a non-zero finite quaternion";
+    ROS_WARN_STREAM(vehicle_->name() << ": reset rejected: " << res.message);
+    return true;
+  }
+  Pose p;
+  p.x = req.pose.position.x;
+  p.y = req.pose.position.y;
+  p.z = req.pose.position.z;
+  p.yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  try {
+    vehicle_->reset(p);
+    vehicle_->takeReachedEvents();
+    path_.poses.clear();
+    res.accepted = true;
+    res.message = "reset";
+    if (started_) {
+      publishState(stepped_to_);
+      samplePath(stepped_to_);
+    }
+  } catch (const std::invalid_argument& e) {
+    res.accepted = false;
+    res.message = e.what();
+    ROS_WARN_STREAM(vehicle_->name() << ": reset rejected: " << e.what());
+  }
+  return true;
+}
+
+void VehicleSimRos::rangeFixCb(const mrobot_msgs::RangeMeasurement::ConstPtr& msg) {
+  auto* uuv = dynamic_cast<Uuv*>(vehicle_.get());
+  if (uuv == nullptr) {
+    ROS_DEBUG_STREAM_THROTTLE(10.0, vehicle_->name() << ": range_fix ignored (navigation estimate is the truth)");
+    return;
+  }
+  if (!msg->detected) return;
+  if (!finite(msg->source_position) || !std::isfinite(msg->range_m) || !std::isfinite(msg->sigma_m)) {
+    ROS_WARN_STREAM(vehicle_->name() << ": rejected range_fix: non-finite source_position, range_m or sigma_m");
+    return;
+  }
+  try {
+    const double innov = uuv->applyRangeFix3d(
+        Eigen::Vector3d(msg->source_position.x, msg->source_position.y, msg->source_position.z), msg->range_m,
+        msg->sigma_m);
+    ROS_DEBUG_STREAM(vehicle_->name() << ": range fix from " << msg->source << ", innovation " << innov << " m");
+  } catch (const std::invalid_argument& e) {
+    ROS_WARN_STREAM(vehicle_->name() << ": rejected range_fix: " << e.what());
+  }
+}
+
+void VehicleSimRos::headingCb(const std_msgs::Float64::ConstPtr& msg) {
+  auto* usv = dynamic_cast<Usv*>(vehicle_.get());
+  if (usv == nullptr) return;
+  try {
+    usv->setHeadingCommand(msg->data, usv_speed_cmd_mps_);
+  } catch (const std::invalid_argument& e) {
+    ROS_WARN_STREAM(vehicle_->name() << ": rejected cmd_heading: " << e.what());
+  }
+}
+
+void VehicleSimRos::cmdVelCb(const geometry_msgs::Twist::ConstPtr& msg) {
+  auto* usv = dynamic_cast<Usv*>(vehicle_.get());
+  if (usv == nullptr) return;
+  const double v = msg->linear.x;
+  if (!std::isfinite(v) || v < 0.0) {
+    ROS_WARN_STREAM(vehicle_->name() << ": rejected cmd_vel: linear.x must be finite and >= 0 (got " << v << ")");
+    return;
+  }
+  usv_speed_cmd_mps_ = std::min(v, cfg_.vehicle.usv.max_speed_mps);
+  if (usv->mode() == Usv::Mode::Heading) usv->setHeadingCommand(usv->headingCommand(), usv_speed_cmd_mps_);
+}
+
+}  // namespace vehicle_sims

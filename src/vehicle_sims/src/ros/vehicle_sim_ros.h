@@ -1,0 +1,70 @@
+#pragma once
+/**
+ * @file vehicle_sim_ros.h
+ * ROS wrapper of one simulated vehicle (topic contract: docs/dev-conventions.md).
+ * Callbacks validate and hand commands to the core model; a ros::Timer (sim time) steps
+ * the model in fixed `step_s` increments and publishes.
+ */
+#include <memory>
+#include <string>
+
+#include <geometry_msgs/Twist.h>
+#include <mrobot_msgs/RangeMeasurement.h>
+#include <mrobot_msgs/ResetVehicle.h>
+#include <mrobot_msgs/SetWaypoints.h>
+#include <mrobot_msgs/Waypoint.h>
+#include <mrobot_msgs/WaypointList.h>
+#include <nav_msgs/Path.h>
+#include <ros/ros.h>
+#include <std_msgs/Float64.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "ros/param_loader.h"
+#include "vehicle_sims/world.h"
+
+namespace vehicle_sims {
+
+/** Convert a message waypoint; throws std::invalid_argument naming the bad field. */
+Waypoint fromMsg(const mrobot_msgs::Waypoint& msg, const std::string& vehicle, const std::string& frame_id,
+                 const std::string& field);
+
+class VehicleSimRos {
+ public:
+  /** Builds the vehicle from `config` (throws std::invalid_argument) and advertises everything. */
+  VehicleSimRos(ros::NodeHandle nh, const NodeConfig& config);
+
+ private:
+  void onTimer(const ros::TimerEvent& ev);
+  void publishState(const ros::Time& stamp);
+  void publishReached(const ros::Time& stamp);
+  void samplePath(const ros::Time& stamp);
+  std::string applyList(const mrobot_msgs::WaypointList& list);  ///< "" on success, else the reason
+
+  void waypointCb(const mrobot_msgs::Waypoint::ConstPtr& msg);
+  void waypointsCb(const mrobot_msgs::WaypointList::ConstPtr& msg);
+  void rangeFixCb(const mrobot_msgs::RangeMeasurement::ConstPtr& msg);
+  void headingCb(const std_msgs::Float64::ConstPtr& msg);
+  void cmdVelCb(const geometry_msgs::Twist::ConstPtr& msg);
+  bool setWaypointsSrv(mrobot_msgs::SetWaypoints::Request& req, mrobot_msgs::SetWaypoints::Response& res);
+  bool resetSrv(mrobot_msgs::ResetVehicle::Request& req, mrobot_msgs::ResetVehicle::Response& res);
+
+  ros::NodeHandle nh_;
+  NodeConfig cfg_;
+  std::unique_ptr<Vehicle> vehicle_;
+  std::string child_frame_;
+
+  ros::Publisher odom_pub_, est_pub_, path_pub_, reached_pub_;
+  ros::Subscriber wp_sub_, wps_sub_, range_sub_, heading_sub_, cmd_vel_sub_;
+  ros::ServiceServer set_wps_srv_, reset_srv_;
+  ros::Timer timer_;
+  tf2_ros::TransformBroadcaster tf_;
+
+  bool started_ = false;
+  ros::Time stepped_to_;       ///< sim time the model has been advanced to
+  ros::Time last_publish_;
+  ros::Time last_path_;
+  nav_msgs::Path path_;
+  double usv_speed_cmd_mps_;   ///< speed used with cmd_heading (from cmd_vel, default cruise)
+};
+
+}  // namespace vehicle_sims

@@ -1,0 +1,2 @@
+name: sub1
+type: submarine

@@ -1,0 +1,59 @@
+#!/usr/bin/python3
+"""rostest: sim_clock_node runs sim time at ~rate x wall time and stops at max_duration_s."""
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+from rosgraph_msgs.msg import Clock
+
+
+class SimClockRateTest(unittest.TestCase):
+    def test_rate_and_stop(self):
+        lock = threading.Lock()
+        samples = []
+
+        def cb(m):
+            with lock:
+                samples.append((time.time(), m.clock.to_sec()))
+
+        rospy.Subscriber("/clock", Clock, cb)
+        deadline = time.time() + 20.0
+        while time.time() < deadline:
+            with lock:
+                if samples:
+                    break
+            time.sleep(0.01)
+        self.assertTrue(samples, "no /clock received")
+        time.sleep(rospy.get_param("~measure_wall_s"))
+        with lock:
+            (w0, s0), (w1, s1) = samples[0], samples[-1]
+        ratio = (s1 - s0) / (w1 - w0)
+        rospy.loginfo("sim/wall ratio %.2f", ratio)
+        self.assertGreater(ratio, rospy.get_param("~ratio_min"))
+        self.assertLess(ratio, rospy.get_param("~ratio_max"))
+        with lock:
+            stamps = [s for _, s in samples]
+        self.assertTrue(all(b > a for a, b in zip(stamps, stamps[1:])), "clock not strictly increasing")
+
+        # The clock stops at max_duration_s (wait for silence).
+        max_d = rospy.get_param("~max_duration_s")
+        step = rospy.get_param("~step_s")
+        deadline = time.time() + 40.0
+        last_n = -1
+        while time.time() < deadline:
+            time.sleep(1.0)
+            with lock:
+                n = len(samples)
+            if n == last_n:
+                break
+            last_n = n
+        with lock:
+            final = samples[-1][1]
+        self.assertAlmostEqual(final, max_d, delta=step * 1.5)
+
+
+if __name__ == "__main__":
+    rospy.init_node("test_sim_clock_rate")
+    rostest.rosrun("vehicle_sims", "sim_clock_rate", SimClockRateTest)
