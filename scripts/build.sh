@@ -7,10 +7,18 @@ bash "$MROBOT_WS/scripts/setup.sh"
 cd "$MROBOT_WS"
 mkdir -p build
 JOBS="${MROBOT_JOBS:-$(nproc)}"
-echo "build: catkin_make -j$JOBS (log: build/last_build.log)"
+# catkin_make refuses a workspace root that holds a package.xml (ours is the workspace
+# manifest), so this drives catkin's CMake directly, exactly as catkin_make would: src/ with
+# catkin's toplevel.cmake, build/ as the build space, devel/ as the devel space.
+[ -e src/CMakeLists.txt ] || ln -s /usr/share/catkin/cmake/toplevel.cmake src/CMakeLists.txt
+echo "build: catkin workspace, -j$JOBS (log: build/last_build.log)"
 set +e
-catkin_make -j"$JOBS" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
-  -DCATKIN_ENABLE_TESTING=ON "$@" > build/last_build.log 2>&1
+{
+  cmake -S src -B build -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
+    -DCATKIN_DEVEL_PREFIX="$MROBOT_WS/devel" -DCMAKE_INSTALL_PREFIX="$MROBOT_WS/install" \
+    -DCATKIN_ENABLE_TESTING=ON "$@" &&
+  make -C build -j"$JOBS" ${MROBOT_MAKE_TARGETS:-all}
+} > build/last_build.log 2>&1
 rc=$?
 set -e
 grep -E "warning:|error:" build/last_build.log | head -40 || true

@@ -13,11 +13,11 @@ mrobot_source_devel
 
 rm -rf build/test_results
 echo "test: building test executables"
-catkin_make tests -j"$JOBS" -DPYTHON_EXECUTABLE=/usr/bin/python3 > build/last_tests_build.log 2>&1 \
+make -C build tests -j"$JOBS" > build/last_tests_build.log 2>&1 \
   || { tail -40 build/last_tests_build.log; echo "test: building the tests FAILED"; exit 1; }
 echo "test: package gtests and rostests"
 set +e
-catkin_make run_tests -j1 -DPYTHON_EXECUTABLE=/usr/bin/python3 > build/last_run_tests.log 2>&1
+make -C build run_tests -j1 > build/last_run_tests.log 2>&1
 echo "test: mission rostests (test/*.test)"
 ctest --test-dir build/toplevel --output-on-failure ${MROBOT_CTEST_ARGS:-} > build/last_missions.log 2>&1
 ctest_rc=$?
