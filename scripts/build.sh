@@ -10,6 +10,9 @@ JOBS="${MROBOT_JOBS:-$(nproc)}"
 # catkin_make refuses a workspace root that holds a package.xml (ours is the workspace
 # manifest), so this drives catkin's CMake directly, exactly as catkin_make would: src/ with
 # catkin's toplevel.cmake, build/ as the build space, devel/ as the devel space.
+# catkin snapshots the devel space's environment at configure time and keeps only folders
+# that exist then: create them first, or rostests of a fresh clone miss PYTHONPATH entries.
+mkdir -p devel/lib/python3/dist-packages devel/lib/pkgconfig
 [ -e src/CMakeLists.txt ] || ln -s /usr/share/catkin/cmake/toplevel.cmake src/CMakeLists.txt
 echo "build: catkin workspace, -j$JOBS (log: build/last_build.log)"
 set +e
