@@ -1,0 +1,177 @@
+cmake_minimum_required(VERSION 3.10)
+project(search_planner)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS roscpp mrobot_msgs nav_msgs visualization_msgs geometry_msgs std_msgs)
+find_package(Boost REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NLOPT REQUIRED nlopt)
+find_package(yaml-cpp REQUIRED)
+find_package(benchmark QUIET)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES search_planner_core
+  CATKIN_DEPENDS roscpp mrobot_msgs nav_msgs visualization_msgs geometry_msgs std_msgs
+  DEPENDS Boost
+)
+
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS} ${NLOPT_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
+
+set(SP_WARN -Wall -Wextra -Wpedantic -Werror)
+
+# ROS-free core: information measure, payout tables, grids, planners, mission engine.
+add_library(search_planner_core
+  src/roc.cpp
+  src/information.cpp
+  src/payout.cpp
+  src/search_grid.cpp
+  src/energy.cpp
+  src/planners.cpp
+  src/q_learning.cpp
+  src/roc_sensor.cpp
+  src/search_mission.cpp
+  src/study.cpp
+)
+target_compile_options(search_planner_core PRIVATE ${SP_WARN})
+target_link_libraries(search_planner_core ${NLOPT_LIBRARIES} ${YAML_CPP_LIBRARIES} yaml-cpp Threads::Threads)
+
+# ROS glue: the ROC search sensor node.
+add_executable(search_sensor_node nodes/search_sensor_node.cpp src/ros/search_sensor.cpp)
+target_compile_options(search_sensor_node PRIVATE ${SP_WARN})
+target_link_libraries(search_sensor_node search_planner_core ${catkin_LIBRARIES})
+add_dependencies(search_sensor_node ${catkin_EXPORTED_TARGETS})
+
+# CLIs
+add_executable(payout_table tools/payout_table.cpp)
+target_compile_options(payout_table PRIVATE ${SP_WARN})
+target_link_libraries(payout_table search_planner_core)
+target_compile_definitions(payout_table PRIVATE SEARCH_PLANNER_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+
+add_executable(search_study tools/search_study.cpp)
+target_compile_options(search_study PRIVATE ${SP_WARN})
+target_link_libraries(search_study search_planner_core Threads::Threads)
+target_compile_definitions(search_study PRIVATE SEARCH_PLANNER_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+
+catkin_install_python(PROGRAMS scripts/plot_payout.py scripts/plot_study.py scripts/make_search_results.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# Benchmarks (separate commands, never tests)
+if(benchmark_FOUND)
+  add_executable(bench_payout bench/bench_payout.cpp)
+  target_compile_options(bench_payout PRIVATE ${SP_WARN})
+  target_link_libraries(bench_payout search_planner_core benchmark::benchmark)
+  add_executable(bench_replan bench/bench_replan.cpp)
+  target_compile_options(bench_replan PRIVATE ${SP_WARN})
+  target_link_libraries(bench_replan search_planner_core benchmark::benchmark)
+endif()
+
+# --- camera/apriltag (other helper) ---
+# Sensor mode `camera` (issue #4): simulated seabed camera with tag36h11 targets + AprilTag
+# detector. Core library search_planner_camera is ROS-free (OpenCV + apriltag).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(apriltag REQUIRED)
+find_package(cv_bridge REQUIRED)
+find_package(sensor_msgs REQUIRED)
+
+add_library(search_planner_camera
+  src/camera_seabed_renderer.cpp
+  src/camera_apriltag_detector.cpp
+  src/camera_look_trigger.cpp
+  src/camera_sensor.cpp
+)
+include_directories(SYSTEM ${OpenCV_INCLUDE_DIRS})
+target_compile_options(search_planner_camera PRIVATE ${SP_WARN})
+# image_u8_destroy lives in libapriltag-utils in Debian's apriltag 3.3.
+# CameraSensor uses SearchGrid (search_grid.h) from search_planner_core.
+target_link_libraries(search_planner_camera search_planner_core ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils)
+
+foreach(cam_node camera_seabed_sim_node apriltag_detector_node)
+  add_executable(${cam_node} nodes/${cam_node}.cpp)
+  target_include_directories(${cam_node} SYSTEM PRIVATE ${cv_bridge_INCLUDE_DIRS} ${sensor_msgs_INCLUDE_DIRS})
+  target_compile_options(${cam_node} PRIVATE ${SP_WARN})
+  target_link_libraries(${cam_node} search_planner_camera search_planner_core ${catkin_LIBRARIES} ${cv_bridge_LIBRARIES})
+  add_dependencies(${cam_node} ${catkin_EXPORTED_TARGETS})
+endforeach()
+
+add_executable(camera_roc_study tools/camera_roc_study.cpp)
+target_compile_options(camera_roc_study PRIVATE ${SP_WARN})
+target_link_libraries(camera_roc_study search_planner_camera search_planner_core ${OpenCV_LIBS})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(camera_tests
+    test/camera_renderer_test.cpp
+    test/apriltag_detector_test.cpp
+    test/camera_look_trigger_test.cpp
+    test/camera_sensor_test.cpp)
+  if(TARGET camera_tests)
+    target_compile_options(camera_tests PRIVATE ${SP_WARN})
+    target_link_libraries(camera_tests search_planner_camera ${GTEST_MAIN_LIBRARIES})
+  endif()
+  add_rostest_gtest(apriltag_node_io_test test/apriltag_detector_node.test test/apriltag_node_io_test.cpp)
+  if(TARGET apriltag_node_io_test)
+    target_include_directories(apriltag_node_io_test SYSTEM PRIVATE ${sensor_msgs_INCLUDE_DIRS})
+    target_compile_options(apriltag_node_io_test PRIVATE ${SP_WARN})
+    target_link_libraries(apriltag_node_io_test ${catkin_LIBRARIES})
+    add_dependencies(apriltag_node_io_test camera_seabed_sim_node apriltag_detector_node ${catkin_EXPORTED_TARGETS})
+  endif()
+  add_rostest_gtest(apriltag_trigger_io_test test/apriltag_detector_waypoints.test test/apriltag_trigger_io_test.cpp)
+  if(TARGET apriltag_trigger_io_test)
+    target_include_directories(apriltag_trigger_io_test SYSTEM PRIVATE ${sensor_msgs_INCLUDE_DIRS})
+    target_compile_options(apriltag_trigger_io_test PRIVATE ${SP_WARN})
+    target_link_libraries(apriltag_trigger_io_test search_planner_camera ${catkin_LIBRARIES})
+    add_dependencies(apriltag_trigger_io_test apriltag_detector_node ${catkin_EXPORTED_TARGETS})
+  endif()
+endif()
+
+install(TARGETS search_planner_camera camera_seabed_sim_node apriltag_detector_node camera_roc_study
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# --- end camera/apriltag (other helper) ---
+
+install(TARGETS search_planner_core search_sensor_node payout_table search_study
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(test_information test/test_information.cpp)
+  target_compile_options(test_information PRIVATE ${SP_WARN})
+  target_link_libraries(test_information search_planner_core ${GTEST_MAIN_LIBRARIES})
+
+  catkin_add_gtest(test_payout_table test/test_payout_table.cpp)
+  target_compile_options(test_payout_table PRIVATE ${SP_WARN})
+  target_link_libraries(test_payout_table search_planner_core ${GTEST_MAIN_LIBRARIES})
+
+  catkin_add_gtest(test_payout_cli test/test_payout_cli.cpp)
+  target_compile_options(test_payout_cli PRIVATE ${SP_WARN})
+  target_compile_definitions(test_payout_cli PRIVATE PAYOUT_TABLE_EXE="$<TARGET_FILE:payout_table>")
+  target_link_libraries(test_payout_cli ${GTEST_MAIN_LIBRARIES})
+  add_dependencies(test_payout_cli payout_table)
+
+  catkin_add_gtest(test_search_mission test/test_search_mission.cpp)
+  target_compile_options(test_search_mission PRIVATE ${SP_WARN})
+  get_filename_component(SP_REAL_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+  target_compile_definitions(test_search_mission PRIVATE SEARCH_CONFIG_DIR="${SP_REAL_DIR}/../../config/search")
+  target_link_libraries(test_search_mission search_planner_core ${GTEST_MAIN_LIBRARIES})
+
+  add_rostest_gtest(test_search_sensor_node test/search_sensor_node.test test/test_search_sensor_node.cpp)
+  target_compile_options(test_search_sensor_node PRIVATE ${SP_WARN})
+  target_link_libraries(test_search_sensor_node search_planner_core ${catkin_LIBRARIES})
+  add_dependencies(test_search_sensor_node search_sensor_node ${catkin_EXPORTED_TARGETS})
+  add_rostest_gtest(test_search_sensor_bad_config test/search_sensor_bad_config.test test/test_search_sensor_bad_config.cpp)
+  target_compile_options(test_search_sensor_bad_config PRIVATE ${SP_WARN})
+  target_link_libraries(test_search_sensor_bad_config ${catkin_LIBRARIES})
+  add_dependencies(test_search_sensor_bad_config search_sensor_node ${catkin_EXPORTED_TARGETS})
+endif()

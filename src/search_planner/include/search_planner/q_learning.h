@@ -1,0 +1,80 @@
+#pragma once
+// Q-learning with information-gain rewards (thesis Algorithm 2, Eq. 4.32).
+
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+namespace search_planner
+{
+/// Q-learning parameters (thesis Table 4.2; defaults = the thesis's chosen gain 6, gamma 0.5).
+struct QLearningConfig
+{
+  double alpha = 0.5;         ///< learning rate (thesis: mid-range 0.5)
+  double gamma = 0.5;         ///< discount factor, [0, 1)
+  double epsilon = 0.2;       ///< exploration probability of the epsilon-greedy strategy
+  double reward_gain = 6.0;   ///< multiplies the goal cell's reward (Table 4.2)
+  bool eight_connected = true;///< actions: moves to the 8 (true) or 4 neighbour cells
+  int min_episodes = 20;      ///< learn at least this many episodes
+  int max_episodes = 5000;    ///< stop learning after this many episodes (not converged)
+  int patience = 30;          ///< converged after this many consecutive quiet episodes
+  double tolerance = 1e-3;    ///< quiet episode: max greedy-step |dQ| < tolerance * max reward
+  int max_steps_factor = 2;   ///< an episode ends after max_steps_factor * cells steps
+  double tie_tolerance = 1e-3;///< path extraction: actions within this x max reward of the best
+                              ///< value count as equal; the one keeping the heading is taken
+};
+
+/// Throws std::invalid_argument naming the bad field.
+void validate(const QLearningConfig& c);
+
+/// Result of learning the policy to one goal.
+struct QLearningResult
+{
+  std::vector<int> path;           ///< cells entered from the start to the goal (start excluded)
+  int episodes = 0;                ///< episodes run
+  bool converged = false;          ///< the convergence criterion was met
+  bool policy_reached_goal = true; ///< false: the greedy policy looped and the tail was completed
+                                   ///< with a straight line to the goal
+};
+
+/**
+ * Tabular Q-learning over the grid cells (states) and neighbour moves (actions). The reward of
+ * an action is the payout of the cell it enters (reward_gain times that for the goal cell);
+ * the goal is terminal. Bellman update as corrected in docs (Eq. 4.32):
+ * Q(s,a) <- (1-alpha) Q(s,a) + alpha (r + gamma max_a' Q(s',a')).
+ * Episodes alternate between starting at the start cell and at a uniformly random non-goal
+ * state, and end at the goal or after max_steps_factor * cells steps. Convergence (after
+ * min_episodes): `patience` consecutive episodes whose largest |dQ| over exploitation
+ * (greedy) steps is below tolerance * max reward; else stop at max_episodes.
+ */
+class QLearner
+{
+public:
+  explicit QLearner(const QLearningConfig& config = QLearningConfig());
+  const QLearningConfig& config() const { return config_; }
+
+  /**
+   * Learns Q for one goal and extracts the greedy path start -> goal.
+   * @param nx,ny        grid size
+   * @param cell_reward  reward of entering each cell [bit] (the next-look payout)
+   * @param start,goal   cell indices, start != goal
+   * @param rng          injected RNG (random Q initialisation, exploration)
+   * @param initial_heading_rad vehicle heading (ENU) at the start, for the tie-break of
+   *                     equal-valued actions (NaN: none)
+   * @throws std::invalid_argument / std::out_of_range on bad sizes or cells
+   */
+  QLearningResult learnPath(int nx, int ny, const std::vector<double>& cell_reward, int start,
+                            int goal, std::mt19937_64& rng,
+                            double initial_heading_rad = std::numeric_limits<double>::quiet_NaN());
+
+  /// Q table of the last learnPath(), cells x 8 actions (invalid actions -inf).
+  const std::vector<double>& qTable() const { return q_; }
+
+private:
+  QLearningConfig config_;
+  std::vector<double> q_;
+  std::vector<int> next_;  // cells x 8 successor cell or -1
+};
+
+}  // namespace search_planner

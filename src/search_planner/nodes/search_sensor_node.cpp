@@ -1,0 +1,22 @@
+// ROC search sensor node: emits mrobot_msgs/CellDetection looks on /search/detections.
+#include "../src/ros/search_sensor.h"
+
+#include <ros/ros.h>
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "search_sensor_node");
+  ros::NodeHandle nh, pnh("~");
+  try
+  {
+    search_planner::SearchSensorNode node(nh, pnh);
+    ros::spin();
+  }
+  catch (const std::exception& e)
+  {
+    ROS_ERROR_STREAM("search_sensor_node: " << e.what());
+    ros::requestShutdown();
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,212 @@
+#include "search_planner/q_learning.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace search_planner
+{
+namespace
+{
+constexpr int kActions = 8;
+constexpr int kDx[kActions] = {1, 0, -1, 0, 1, -1, -1, 1};
+constexpr int kDy[kActions] = {0, 1, 0, -1, 1, 1, -1, -1};
+}  // namespace
+
+void validate(const QLearningConfig& c)
+{
+  auto bad = [](const char* name, double v, const char* why) {
+    throw std::invalid_argument(std::string(name) + " = " + std::to_string(v) + ": " + why);
+  };
+  if (!(c.alpha > 0.0 && c.alpha <= 1.0))
+    bad("alpha", c.alpha, "must be in (0, 1]");
+  if (!(c.gamma >= 0.0 && c.gamma < 1.0))
+    bad("gamma", c.gamma, "must be in [0, 1) (gamma >= 1 can diverge)");
+  if (!(c.epsilon >= 0.0 && c.epsilon <= 1.0))
+    bad("epsilon", c.epsilon, "must be in [0, 1]");
+  if (!(c.reward_gain > 0.0) || !std::isfinite(c.reward_gain))
+    bad("reward_gain", c.reward_gain, "must be finite and > 0");
+  if (c.min_episodes < 1 || c.max_episodes < c.min_episodes)
+    bad("max_episodes", c.max_episodes, "need 1 <= min_episodes <= max_episodes");
+  if (c.patience < 1)
+    bad("patience", c.patience, "must be >= 1");
+  if (!(c.tolerance > 0.0))
+    bad("tolerance", c.tolerance, "must be > 0");
+  if (!(c.tie_tolerance >= 0.0))
+    bad("tie_tolerance", c.tie_tolerance, "must be >= 0");
+  if (c.max_steps_factor < 1)
+    bad("max_steps_factor", c.max_steps_factor, "must be >= 1");
+}
+
+QLearner::QLearner(const QLearningConfig& config) : config_(config) { validate(config_); }
+
+QLearningResult QLearner::learnPath(int nx, int ny, const std::vector<double>& reward, int start,
+                                    int goal, std::mt19937_64& rng, double initial_heading_rad)
+{
+  const int n = nx * ny;
+  if (nx < 1 || ny < 1 || static_cast<int>(reward.size()) != n)
+    throw std::invalid_argument("cell_reward: size must be nx * ny");
+  if (start < 0 || start >= n || goal < 0 || goal >= n)
+    throw std::out_of_range("start/goal: cell outside the grid");
+  if (start == goal)
+    throw std::invalid_argument("goal: must differ from start");
+  const int n_act = config_.eight_connected ? 8 : 4;
+  const double ninf = -std::numeric_limits<double>::infinity();
+
+  next_.assign(static_cast<std::size_t>(n * kActions), -1);
+  q_.assign(static_cast<std::size_t>(n * kActions), ninf);
+  std::vector<double> r(static_cast<std::size_t>(n));
+  double r_max = 0.0;
+  for (int c = 0; c < n; ++c)
+  {
+    r[c] = (c == goal ? config_.reward_gain : 1.0) * reward[c];
+    r_max = std::max(r_max, r[c]);
+  }
+  const double init_scale = 1e-6 * std::max(r_max, 1e-12);
+  for (int c = 0; c < n; ++c)
+  {
+    const int x = c % nx, y = c / nx;
+    for (int a = 0; a < n_act; ++a)
+    {
+      const int x2 = x + kDx[a], y2 = y + kDy[a];
+      if (x2 < 0 || y2 < 0 || x2 >= nx || y2 >= ny)
+        continue;
+      next_[c * kActions + a] = y2 * nx + x2;
+      q_[c * kActions + a] = init_scale * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
+    }
+  }
+  auto maxQ = [&](int s) {
+    double m = ninf;
+    for (int a = 0; a < n_act; ++a)
+      m = std::max(m, q_[s * kActions + a]);
+    return m;
+  };
+  auto argmaxQ = [&](int s) {
+    int best = -1;
+    double m = ninf;
+    for (int a = 0; a < n_act; ++a)
+      if (next_[s * kActions + a] >= 0 && q_[s * kActions + a] > m)
+      {
+        m = q_[s * kActions + a];
+        best = a;
+      }
+    return best;
+  };
+
+  QLearningResult res;
+  const int max_steps = config_.max_steps_factor * n;
+  const double tol = config_.tolerance * std::max(r_max, 1e-12);
+  int quiet = 0;
+  int valid[kActions];
+  for (int ep = 0; ep < config_.max_episodes; ++ep)
+  {
+    // Algorithm 2: "start in state s in S". Every other episode starts in a random non-goal
+    // state (coverage of the table), the others at the vehicle's cell (the path we need).
+    int s = start;
+    if (ep % 2 == 1)
+    {
+      s = static_cast<int>(rng() % static_cast<std::uint64_t>(n - 1));
+      if (s >= goal)
+        ++s;
+    }
+    double max_dq = 0.0;
+    for (int step = 0; step < max_steps && s != goal; ++step)
+    {
+      int a;
+      const bool explore = static_cast<double>(rng() >> 11) * 0x1.0p-53 < config_.epsilon;
+      if (explore)
+      {
+        int nv = 0;
+        for (int b = 0; b < n_act; ++b)
+          if (next_[s * kActions + b] >= 0)
+            valid[nv++] = b;
+        a = valid[rng() % static_cast<std::uint64_t>(nv)];  // exploration
+      }
+      else
+        a = argmaxQ(s);  // exploitation
+      const int s2 = next_[s * kActions + a];
+      const double future = (s2 == goal) ? 0.0 : maxQ(s2);
+      double& q = q_[s * kActions + a];
+      const double updated = (1.0 - config_.alpha) * q + config_.alpha * (r[s2] + config_.gamma * future);  // Eq. 4.32
+      if (!explore)  // convergence of the greedy policy's values; exploratory pairs may lag
+        max_dq = std::max(max_dq, std::fabs(updated - q));
+      q = updated;
+      s = s2;
+    }
+    res.episodes = ep + 1;
+    quiet = (max_dq < tol) ? quiet + 1 : 0;
+    if (res.episodes >= config_.min_episodes && quiet >= config_.patience)
+    {
+      res.converged = true;
+      break;
+    }
+  }
+
+  // Greedy policy path; a state already on the path is skipped in favour of the best action
+  // into a new cell, so a looping policy (rewards do not decay inside one learning problem)
+  // cannot trap the vehicle.
+  std::vector<char> seen(static_cast<std::size_t>(n), 0);
+  int s = start;
+  seen[s] = 1;
+  double heading = initial_heading_rad;
+  const double tie = config_.tie_tolerance * std::max(r_max, 1e-12);
+  while (s != goal && static_cast<int>(res.path.size()) < n)
+  {
+    double m = ninf;
+    for (int a = 0; a < n_act; ++a)
+    {
+      const int s2 = next_[s * kActions + a];
+      if (s2 >= 0 && !seen[s2])
+        m = std::max(m, q_[s * kActions + a]);
+    }
+    if (m == ninf)
+      break;
+    // Among actions whose value is within `tie` of the best, keep the heading (least turn):
+    // equal-valued paths differ only in the energy the turns cost.
+    int best = -1;
+    double best_turn = 1e9, best_q = ninf;
+    for (int a = 0; a < n_act; ++a)
+    {
+      const int s2 = next_[s * kActions + a];
+      if (s2 < 0 || seen[s2] || q_[s * kActions + a] < m - tie)
+        continue;
+      const double dir = std::atan2(static_cast<double>(kDy[a]), static_cast<double>(kDx[a]));
+      const double turn = std::isfinite(heading) ? std::fabs(std::remainder(dir - heading, 2.0 * M_PI)) : 0.0;
+      if (turn < best_turn - 1e-9 || (std::fabs(turn - best_turn) <= 1e-9 && q_[s * kActions + a] > best_q))
+      {
+        best = a;
+        best_turn = turn;
+        best_q = q_[s * kActions + a];
+      }
+    }
+    heading = std::atan2(static_cast<double>(kDy[best]), static_cast<double>(kDx[best]));
+    s = next_[s * kActions + best];
+    seen[s] = 1;
+    res.path.push_back(s);
+  }
+  if (s != goal)
+  {
+    res.policy_reached_goal = false;
+    int x = s % nx, y = s / nx;
+    const int gx = goal % nx, gy = goal / nx;
+    while (x != gx || y != gy)
+    {
+      const int sx = (gx > x) - (gx < x), sy = (gy > y) - (gy < y);
+      if (config_.eight_connected || sx == 0 || sy == 0)
+      {
+        x += sx;
+        y += sy;
+      }
+      else if (std::abs(gx - x) >= std::abs(gy - y))
+        x += sx;
+      else
+        y += sy;
+      res.path.push_back(y * nx + x);
+    }
+  }
+  return res;
+}
+
+}  // namespace search_planner

@@ -1,0 +1,132 @@
+#include "search_sensor.h"
+
+#include <mrobot_msgs/CellDetection.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace search_planner
+{
+SearchSensorNode::SearchSensorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+{
+  pnh.param<std::string>("uuv", uuv_, "uuv1");
+  pnh.param<std::string>("frame_id", frame_id_, "map");
+  pnh.param("default_acceptance_radius_m", default_radius_m_, 5.0);
+  if (!(default_radius_m_ > 0.0))
+    throw std::invalid_argument("~default_acceptance_radius_m: must be > 0");
+  int seed = 0;
+  pnh.param("seed", seed, 0);
+  if (seed < 0)
+    throw std::invalid_argument("~seed: must be >= 0");
+  std::string config_file;
+  pnh.param<std::string>("config", config_file, "");
+  config_ = config_file.empty() ? MissionConfig() : loadMissionConfig(config_file);
+  std::string overlay_file;  // a second file laid over ~config (e.g. a smaller test grid)
+  pnh.param<std::string>("overlay", overlay_file, "");
+  if (!overlay_file.empty())
+    config_ = loadMissionConfig(overlay_file, config_);
+  pnh.param<std::string>("env", config_.env, config_.env);
+  pnh.param("target_prior", config_.target_prior, config_.target_prior);
+  validate(config_);
+  grid_ = std::make_unique<SearchGrid>(makeSearchGrid(config_.env, config_.grid));
+  const std::uint64_t s = static_cast<std::uint64_t>(seed);
+  sensor_ = std::make_unique<RocSensor>(*grid_, placeTargets(grid_->cellCount(), s, config_.target_prior), s,
+                                        config_.payout.nu, config_.target_prior);
+  det_pub_ = nh.advertise<mrobot_msgs::CellDetection>("/search/detections", 100);
+  truth_pub_ = nh.advertise<visualization_msgs::MarkerArray>("/search/truth", 1, true);
+  odom_sub_ = nh.subscribe("/" + uuv_ + "/odom", 50, &SearchSensorNode::onOdom, this);
+  wp_sub_ = nh.subscribe("/" + uuv_ + "/waypoints", 10, &SearchSensorNode::onWaypoints, this);
+  publishTruth();
+  int targets = 0;
+  for (auto t : sensor_->truth())
+    targets += t;
+  ROS_INFO_STREAM("search_sensor: env " << config_.env << ", " << grid_->nx() << "x" << grid_->ny()
+                                        << " cells, seed " << seed << ", " << targets << " targets");
+}
+
+void SearchSensorNode::onWaypoints(const mrobot_msgs::WaypointList::ConstPtr& msg)
+{
+  if (!msg->vehicle.empty() && msg->vehicle != uuv_)
+    return;
+  std::vector<int> cells;
+  for (const auto& w : msg->waypoints)
+  {
+    const int c = grid_->cellAt(w.position.x, w.position.y);
+    if (c < 0)
+    {
+      ROS_ERROR_STREAM("search_sensor: waypoint " << w.index << " at (" << w.position.x << ", " << w.position.y
+                                                  << ") is outside the search grid; list rejected");
+      return;
+    }
+    cells.push_back(c);
+  }
+  list_ = *msg;
+  cells_ = cells;
+  next_ = 0;
+  sensor_->beginSegment(cells_);  // one list = one planning segment
+}
+
+void SearchSensorNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg)
+{
+  const auto& p = msg->pose.pose.position;
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+  {
+    ROS_WARN_THROTTLE(5.0, "search_sensor: non-finite odometry ignored");
+    return;
+  }
+  while (next_ < cells_.size())
+  {
+    const auto& w = list_.waypoints[next_];
+    const double r = w.acceptance_radius_m > 0.0 ? w.acceptance_radius_m : default_radius_m_;
+    const double d = std::sqrt((p.x - w.position.x) * (p.x - w.position.x) + (p.y - w.position.y) * (p.y - w.position.y) +
+                               (p.z - w.position.z) * (p.z - w.position.z));
+    if (d > r)
+      break;
+    const int cell = cells_[next_++];
+    const Look l = sensor_->look(cell);
+    mrobot_msgs::CellDetection out;
+    out.header.stamp = msg->header.stamp;
+    out.header.frame_id = frame_id_;
+    out.vehicle = uuv_;
+    out.cell_index = static_cast<std::uint32_t>(cell);
+    out.ix = static_cast<std::uint32_t>(grid_->ix(cell));
+    out.iy = static_cast<std::uint32_t>(grid_->iy(cell));
+    out.detected = l.detected;
+    out.pass_count = static_cast<std::uint32_t>(l.pass_count);
+    out.p_d = l.p_d;
+    out.p_f = l.p_f;
+    out.snr = l.snr;
+    det_pub_.publish(out);
+  }
+}
+
+void SearchSensorNode::publishTruth()
+{
+  visualization_msgs::MarkerArray arr;
+  const auto& truth = sensor_->truth();
+  for (int c = 0; c < grid_->cellCount(); ++c)
+  {
+    if (!truth[static_cast<std::size_t>(c)])
+      continue;
+    visualization_msgs::Marker m;
+    m.header.frame_id = frame_id_;
+    m.header.stamp = ros::Time(0);
+    m.ns = "search_truth";
+    m.id = c;
+    m.type = visualization_msgs::Marker::CUBE;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.position.x = grid_->centreX(c);
+    m.pose.position.y = grid_->centreY(c);
+    m.pose.position.z = 0.0;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = m.scale.y = 0.3 * grid_->config().cell_size_m;
+    m.scale.z = 1.0;
+    m.color.r = 1.0;
+    m.color.a = 0.8;
+    arr.markers.push_back(m);
+  }
+  truth_pub_.publish(arr);
+}
+
+}  // namespace search_planner

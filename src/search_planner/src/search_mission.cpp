@@ -1,0 +1,366 @@
+#include "search_planner/search_mission.h"
+
+#include "search_planner/information.h"
+#include "search_planner/roc.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace search_planner
+{
+void validate(const MissionConfig& c)
+{
+  validate(c.grid);
+  validate(c.qlearning);
+  validate(c.energy);
+  checkProbability(c.target_prior, "target_prior");
+  checkNu(c.payout.nu, "payout.nu");
+  if (c.sweeps < 1 || c.sweeps > 1000)
+    throw std::invalid_argument("sweeps = " + std::to_string(c.sweeps) + ": must be in [1, 1000]");
+  if (c.segments < 1 || c.segments > 1000)
+    throw std::invalid_argument("segments = " + std::to_string(c.segments) + ": must be in [1, 1000]");
+  if (c.start_cell < 0 || c.start_cell >= c.grid.nx * c.grid.ny)
+    throw std::invalid_argument("start_cell = " + std::to_string(c.start_cell) + ": outside the grid");
+  if (!std::isfinite(c.start_heading_rad))
+    throw std::invalid_argument("start_heading_rad: must be finite");
+  if (c.planner != "qlearning" && c.planner != "greedy" && c.planner != "boustrophedon")
+    throw std::invalid_argument("planner = '" + c.planner + "': unknown (qlearning, greedy, boustrophedon)");
+}
+
+namespace
+{
+template <typename T>
+void readKey(const YAML::Node& node, const std::string& prefix, const std::string& key, T& out,
+             std::set<std::string>& known)
+{
+  known.insert(key);
+  if (!node[key])
+    return;
+  try
+  {
+    out = node[key].as<T>();
+  }
+  catch (const std::exception&)
+  {
+    throw std::invalid_argument(prefix + key + ": malformed value");
+  }
+}
+
+void rejectUnknown(const YAML::Node& node, const std::string& prefix, const std::set<std::string>& known)
+{
+  for (const auto& kv : node)
+  {
+    const std::string k = kv.first.as<std::string>();
+    if (!known.count(k))
+      throw std::invalid_argument(prefix + k + ": unknown key");
+  }
+}
+
+MissionConfig overlay(const YAML::Node& root, const MissionConfig& base)
+{
+  MissionConfig c = base;
+  if (!root || root.IsNull())
+    return c;
+  if (!root.IsMap())
+    throw std::invalid_argument("search config: top level must be a map");
+  std::set<std::string> known;
+  readKey(root, "", "env", c.env, known);
+  readKey(root, "", "target_prior", c.target_prior, known);
+  readKey(root, "", "planner", c.planner, known);
+  readKey(root, "", "sweeps", c.sweeps, known);
+  readKey(root, "", "segments", c.segments, known);
+  readKey(root, "", "start_cell", c.start_cell, known);
+  readKey(root, "", "start_heading_rad", c.start_heading_rad, known);
+  known.insert("grid");
+  known.insert("qlearning");
+  known.insert("energy");
+  known.insert("payout");
+  rejectUnknown(root, "", known);
+  if (const YAML::Node g = root["grid"])
+  {
+    std::set<std::string> k;
+    readKey(g, "grid.", "nx", c.grid.nx, k);
+    readKey(g, "grid.", "ny", c.grid.ny, k);
+    readKey(g, "grid.", "cell_size_m", c.grid.cell_size_m, k);
+    readKey(g, "grid.", "origin_x_m", c.grid.origin_x_m, k);
+    readKey(g, "grid.", "origin_y_m", c.grid.origin_y_m, k);
+    rejectUnknown(g, "grid.", k);
+  }
+  if (const YAML::Node q = root["qlearning"])
+  {
+    std::set<std::string> k;
+    readKey(q, "qlearning.", "alpha", c.qlearning.alpha, k);
+    readKey(q, "qlearning.", "gamma", c.qlearning.gamma, k);
+    readKey(q, "qlearning.", "epsilon", c.qlearning.epsilon, k);
+    readKey(q, "qlearning.", "reward_gain", c.qlearning.reward_gain, k);
+    readKey(q, "qlearning.", "eight_connected", c.qlearning.eight_connected, k);
+    readKey(q, "qlearning.", "min_episodes", c.qlearning.min_episodes, k);
+    readKey(q, "qlearning.", "max_episodes", c.qlearning.max_episodes, k);
+    readKey(q, "qlearning.", "patience", c.qlearning.patience, k);
+    readKey(q, "qlearning.", "tolerance", c.qlearning.tolerance, k);
+    readKey(q, "qlearning.", "max_steps_factor", c.qlearning.max_steps_factor, k);
+    readKey(q, "qlearning.", "tie_tolerance", c.qlearning.tie_tolerance, k);
+    rejectUnknown(q, "qlearning.", k);
+  }
+  if (const YAML::Node e = root["energy"])
+  {
+    std::set<std::string> k;
+    readKey(e, "energy.", "turn_cost_m_per_rad", c.energy.turn_cost_m_per_rad, k);
+    readKey(e, "energy.", "speed_mps", c.energy.speed_mps, k);
+    readKey(e, "energy.", "turn_time_s_per_rad", c.energy.turn_time_s_per_rad, k);
+    rejectUnknown(e, "energy.", k);
+  }
+  if (const YAML::Node p = root["payout"])
+  {
+    std::set<std::string> k;
+    readKey(p, "payout.", "nu", c.payout.nu, k);
+    readKey(p, "payout.", "max_passes", c.payout.max_passes, k);
+    readKey(p, "payout.", "snr_max", c.payout.snr_max, k);
+    readKey(p, "payout.", "snr_step", c.payout.snr_step, k);
+    readKey(p, "payout.", "prior_nodes", c.payout.prior_nodes, k);
+    rejectUnknown(p, "payout.", k);
+  }
+  validate(c);
+  return c;
+}
+}  // namespace
+
+MissionConfig parseMissionConfig(const std::string& text, const MissionConfig& base)
+{
+  YAML::Node root;
+  try
+  {
+    root = YAML::Load(text);
+  }
+  catch (const std::exception& e)
+  {
+    throw std::invalid_argument(std::string("search config: malformed YAML: ") + e.what());
+  }
+  return overlay(root, base);
+}
+
+MissionConfig loadMissionConfig(const std::string& path, const MissionConfig& base)
+{
+  YAML::Node root;
+  try
+  {
+    root = YAML::LoadFile(path);
+  }
+  catch (const std::exception& e)
+  {
+    throw std::invalid_argument("search config " + path + ": " + e.what());
+  }
+  try
+  {
+    return overlay(root, base);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::invalid_argument("search config " + path + ": " + e.what());
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+SearchMission::SearchMission(const MissionConfig& config, SearchGrid grid,
+                             std::shared_ptr<const PayoutTable> table, std::uint64_t seed)
+  : config_(config), grid_(std::move(grid)), table_(std::move(table)), optimizer_(config.payout.nu),
+    energy_model_(config.energy)
+{
+  validate(config_);
+  if (!table_)
+    throw std::invalid_argument("table: payout table must not be null");
+  if (table_->config().nu != config_.payout.nu)
+    throw std::invalid_argument("table: nu differs from payout.nu");
+  if (config_.start_cell >= grid_.cellCount())
+    throw std::invalid_argument("start_cell: outside the SNR map's grid");
+  planner_ = makePlanner(config_.planner, config_.qlearning, mixSeed(seed, 0x91a));
+  const std::size_t n = static_cast<std::size_t>(grid_.cellCount());
+  belief_.assign(n, config_.target_prior);
+  segment_prior_ = belief_;
+  planned_.assign(n, 0);
+  segment_looks_.assign(n, 0);
+  total_looks_.assign(n, 0);
+  pose_.x_m = grid_.centreX(config_.start_cell);
+  pose_.y_m = grid_.centreY(config_.start_cell);
+  pose_.heading_rad = config_.start_heading_rad;
+  // The budget is the boustrophedon sweeps from cell 0 heading east (the thesis study).
+  budget_ = boustrophedonBudget(grid_, energy_model_, config_.sweeps);
+  samples_.push_back(MissionSample());
+}
+
+bool SearchMission::segmentComplete() const { return plan_pos_ >= plan_.size(); }
+
+bool SearchMission::finished() const
+{
+  return segmentComplete() && (segment_ >= config_.segments || empty_plan_);
+}
+
+int SearchMission::nextCell() const
+{
+  return segmentComplete() ? -1 : plan_[plan_pos_];
+}
+
+const std::vector<int>& SearchMission::planSegment()
+{
+  if (finished())
+    throw std::logic_error("planSegment: the mission has finished");
+  if (!segmentComplete())
+    throw std::logic_error("planSegment: the current segment has " +
+                           std::to_string(plan_.size() - plan_pos_) + " looks outstanding");
+  segment_prior_ = belief_;
+  payout_ = PayoutMatrix(grid_, belief_, *table_);  // replan: payouts from updated beliefs
+  std::fill(segment_looks_.begin(), segment_looks_.end(), 0);
+  PlanRequest req;
+  req.grid = &grid_;
+  req.energy = &energy_model_;
+  req.payout = &payout_;
+  req.looks.assign(belief_.size(), 0);
+  req.pose = pose_;
+  req.current_cell = grid_.cellAt(pose_.x_m, pose_.y_m);
+  if (req.current_cell < 0)
+    req.current_cell = config_.start_cell;
+  const double cum_allowance = budget_ * (segment_ + 1) / config_.segments;
+  req.energy_allowance = std::max(0.0, cum_allowance - energy_);
+  std::vector<int> plan;
+  if (segment_ == 0)
+  {
+    plan.push_back(config_.start_cell);  // first look where the vehicle starts
+    req.looks[static_cast<std::size_t>(config_.start_cell)] = 1;
+  }
+  const std::vector<int> more = planner_->plan(req);
+  plan.insert(plan.end(), more.begin(), more.end());
+  const PlanStats& st = planner_->stats();
+  stats_total_.goals += st.goals;
+  stats_total_.episodes += st.episodes;
+  stats_total_.unconverged_goals += st.unconverged_goals;
+  stats_total_.looping_policies += st.looping_policies;
+  ++segment_;
+  plan_ = std::move(plan);
+  plan_pos_ = 0;
+  empty_plan_ = plan_.empty();
+  std::fill(planned_.begin(), planned_.end(), 0);
+  for (int c : plan_)
+    ++planned_[static_cast<std::size_t>(c)];
+  return plan_;
+}
+
+OperatingPoint SearchMission::operatingPoint(int cell) const
+{
+  grid_.checkCell(cell);
+  const std::size_t c = static_cast<std::size_t>(cell);
+  return lookOperatingPoint(optimizer_, grid_.snr(cell), segment_prior_[c], planned_[c], segment_looks_[c]);
+}
+
+void SearchMission::addDetection(const Detection& d)
+{
+  grid_.checkCell(d.cell);
+  checkProbability(d.p_d, "p_d");
+  checkProbability(d.p_f, "p_f");
+  const std::size_t c = static_cast<std::size_t>(d.cell);
+  if (!segmentComplete() && plan_[plan_pos_] == d.cell)
+    ++plan_pos_;
+  else
+    ++off_plan_;
+  VehiclePose q;
+  const MoveCost m = energy_model_.move(pose_, grid_.centreX(d.cell), grid_.centreY(d.cell), q);
+  pose_ = q;
+  energy_ += m.energy;
+  distance_ += m.distance_m;
+  time_ += m.time_s;
+  ++segment_looks_[c];
+  ++total_looks_[c];
+  ++visits_;
+  if (payout_.cells() == grid_.cellCount())
+    expected_ += payout_.at(d.cell, segment_looks_[c]);
+  belief_[c] = bayesUpdate(belief_[c], d.detected, d.p_d, d.p_f);
+  MissionSample s;
+  s.time_s = time_;
+  s.energy = energy_;
+  s.info_bits = infoBits();
+  s.expected_bits = expected_;
+  s.visits = visits_;
+  samples_.push_back(s);
+}
+
+double SearchMission::infoBits() const
+{
+  const double h0 = binaryEntropy(config_.target_prior);
+  double sum = 0.0;
+  for (double b : belief_)
+    sum += h0 - binaryEntropy(b);
+  return sum;
+}
+
+std::vector<double> SearchMission::nextLookPayouts() const
+{
+  std::vector<double> out(belief_.size(), 0.0);
+  if (payout_.cells() != grid_.cellCount())
+    return out;
+  for (std::size_t c = 0; c < out.size(); ++c)
+    out[c] = payout_.at(static_cast<int>(c), segment_looks_[c] + 1);
+  return out;
+}
+
+MissionMetrics SearchMission::metrics(const std::vector<std::uint8_t>* truth) const
+{
+  MissionMetrics m;
+  m.info_bits = infoBits();
+  m.expected_bits = expected_;
+  m.cell_visits = visits_;
+  m.energy = energy_;
+  m.energy_budget = budget_;
+  m.distance_m = distance_;
+  m.time_s = time_;
+  m.segments = segment_;
+  m.off_plan_looks = off_plan_;
+  m.goals = stats_total_.goals;
+  m.episodes = stats_total_.episodes;
+  m.unconverged_goals = stats_total_.unconverged_goals;
+  m.looping_policies = stats_total_.looping_policies;
+  if (truth)
+  {
+    if (truth->size() != belief_.size())
+      throw std::invalid_argument("truth: size must equal the grid's cell count");
+    int correct = 0;
+    for (std::size_t c = 0; c < belief_.size(); ++c)
+    {
+      const bool occ = (*truth)[c] != 0;
+      const bool say = belief_[c] > 0.5;
+      m.targets += occ;
+      m.hits += occ && say;
+      m.misses += occ && !say;
+      m.false_alarms += !occ && say;
+      correct += (occ == say);
+    }
+    m.correct_rate = belief_.empty() ? 0.0 : static_cast<double>(correct) / belief_.size();
+  }
+  return m;
+}
+
+MissionRun runBatchMission(const MissionConfig& config, const SearchGrid& grid,
+                           std::shared_ptr<const PayoutTable> table, std::uint64_t seed)
+{
+  SearchMission mission(config, grid, std::move(table), seed);
+  RocSensor sensor(grid, placeTargets(grid.cellCount(), seed, config.target_prior), seed,
+                   config.payout.nu, config.target_prior);
+  MissionRun run;
+  while (!mission.finished())
+  {
+    const std::vector<int> plan = mission.planSegment();
+    sensor.beginSegment(plan);
+    for (int cell : plan)
+    {
+      const Look l = sensor.look(cell);
+      mission.addDetection(Detection{l.cell, l.detected, l.p_d, l.p_f});
+      run.visit_order.push_back(cell);
+    }
+  }
+  run.metrics = mission.metrics(&sensor.truth());
+  run.samples = mission.samples();
+  return run;
+}
+
+}  // namespace search_planner

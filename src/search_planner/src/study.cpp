@@ -1,0 +1,127 @@
+#include "search_planner/study.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+namespace search_planner
+{
+std::vector<StudyResult> runStudy(const std::vector<StudyJob>& jobs, const MissionConfig& base,
+                                  int threads,
+                                  const std::function<void(std::size_t, std::size_t)>& progress)
+{
+  validate(base);
+  if (threads < 1)
+    throw std::invalid_argument("threads: must be >= 1");
+  // Grids and normalisers per environment, built before the workers start.
+  std::map<std::string, std::shared_ptr<SearchGrid>> grids;
+  std::map<std::string, double> boust_time;
+  const EnergyModel em(base.energy);
+  double snr_lo = 1e300, snr_hi = 0.0;
+  for (const auto& j : jobs)
+  {
+    if (grids.count(j.env))
+      continue;
+    auto g = std::make_shared<SearchGrid>(makeSearchGrid(j.env, base.grid));
+    VehiclePose start;
+    start.x_m = g->centreX(0);
+    start.y_m = g->centreY(0);
+    boust_time[j.env] =
+        em.pathCost(*g, start, boustrophedonOrder(g->nx(), g->ny(), base.sweeps)).time_s;
+    for (double s : g->snrMap())
+    {
+      snr_lo = std::min(snr_lo, s);
+      snr_hi = std::max(snr_hi, s);
+    }
+    grids[j.env] = g;
+  }
+  auto table = std::make_shared<PayoutTable>(base.payout);
+  std::vector<StudyResult> results(jobs.size());
+  if (jobs.empty())
+    return results;
+  // Check the configs once up front, so a bad value fails before any work.
+  for (const auto& j : jobs)
+  {
+    MissionConfig c = base;
+    c.env = j.env;
+    c.planner = j.planner;
+    c.qlearning.reward_gain = j.reward_gain;
+    c.qlearning.gamma = j.gamma;
+    c.grid = grids[j.env]->config();
+    validate(c);
+  }
+  std::atomic<std::size_t> next{0}, done{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto worker = [&] {
+    // Each worker fills rows lazily; PayoutTable rows are built under std::call_once.
+    while (true)
+    {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= jobs.size())
+        return;
+      try
+      {
+        const StudyJob& j = jobs[i];
+        MissionConfig c = base;
+        c.env = j.env;
+        c.planner = j.planner;
+        c.qlearning.reward_gain = j.reward_gain;
+        c.qlearning.gamma = j.gamma;
+        c.grid = grids[j.env]->config();
+        MissionRun run = runBatchMission(c, *grids.at(j.env), table, j.seed);
+        results[i].job = j;
+        results[i].metrics = run.metrics;
+        results[i].samples = std::move(run.samples);
+        results[i].boustrophedon_time_s = boust_time.at(j.env);
+      }
+      catch (...)
+      {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error)
+          error = std::current_exception();
+      }
+      done.fetch_add(1);
+    }
+  };
+  table->precompute(std::min(snr_lo, snr_hi), snr_hi);  // rows of the study's SNR range, once
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t)
+    pool.emplace_back(worker);
+  while (done.load() < jobs.size())
+  {
+    if (progress)
+      progress(done.load(), jobs.size());
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  for (auto& t : pool)
+    t.join();
+  if (progress)
+    progress(jobs.size(), jobs.size());
+  if (error)
+    std::rethrow_exception(error);
+  return results;
+}
+
+std::vector<double> infoAtNormalisedTimes(const StudyResult& r, int points, double t_max)
+{
+  std::vector<double> out(static_cast<std::size_t>(std::max(points, 0)), 0.0);
+  if (points < 2 || r.samples.empty() || r.boustrophedon_time_s <= 0.0)
+    return out;
+  std::size_t k = 0;
+  for (int p = 0; p < points; ++p)
+  {
+    const double t = t_max * p / (points - 1) * r.boustrophedon_time_s;
+    while (k + 1 < r.samples.size() && r.samples[k + 1].time_s <= t + 1e-9)
+      ++k;
+    out[static_cast<std::size_t>(p)] = r.samples[k].info_bits;
+  }
+  return out;
+}
+
+}  // namespace search_planner

@@ -1,0 +1,72 @@
+// payout_table CLI: output format and rejection of bad flags (non-zero exit, flag named).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <sys/wait.h>
+
+namespace
+{
+struct Result
+{
+  int code;
+  std::string out;
+};
+
+Result run(const std::string& args)
+{
+  const std::string cmd = std::string(PAYOUT_TABLE_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  Result r{-1, ""};
+  if (!p)
+    return r;
+  std::array<char, 512> buf;
+  while (fgets(buf.data(), buf.size(), p))
+    r.out += buf.data();
+  const int st = pclose(p);
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+}  // namespace
+
+TEST(PayoutTableCli, CsvFormat)
+{
+  const Result r = run("--snr 3 --prior 0.5 --passes 3 --nu 4 --format csv");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out.rfind("n,istar_bits,payout_bits,pf_opt,pd_opt\n", 0), 0u) << r.out;
+  double istar[3] = {0, 0, 0}, pf1 = 0;
+  int n = 0;
+  const char* p = r.out.c_str() + r.out.find('\n') + 1;
+  for (int row = 0; row < 3; ++row)
+  {
+    double pay, pd;
+    ASSERT_EQ(std::sscanf(p, "%d,%lf,%lf,%lf,%lf", &n, &istar[row], &pay, row == 0 ? &pf1 : &pay, &pd), 5) << p;
+    EXPECT_EQ(n, row + 1);
+    p = std::strchr(p, '\n') + 1;
+  }
+  EXPECT_NEAR(istar[0], 0.3428, 5e-5);
+  EXPECT_NEAR(istar[1], 0.5562, 5e-5);
+  EXPECT_NEAR(istar[2], 0.6917, 5e-5);
+  EXPECT_NEAR(pf1, 0.0709, 5e-4);
+  int lines = 0;
+  for (char c : r.out)
+    lines += c == '\n';
+  EXPECT_EQ(lines, 4);
+}
+
+TEST(PayoutTableCli, BadFlagsNamed)
+{
+  const std::pair<const char*, const char*> cases[] = {
+      {"--snr -1", "--snr"},         {"--prior 1.5", "--prior"},     {"--prior -0.1", "--prior"},
+      {"--nu 0.5", "--nu"},          {"--passes 0", "--passes"},     {"--snr 3x", "--snr"},
+      {"--passes two", "--passes"},  {"--format xml", "--format"},   {"--snr-range 0.3:3 --out /tmp", "--snr-range"},
+      {"--bogus 1", "--bogus"},      {"--snr", "--snr"}};
+  for (const auto& c : cases)
+  {
+    const Result r = run(c.first);
+    EXPECT_NE(r.code, 0) << c.first;
+    EXPECT_NE(r.out.find(c.second), std::string::npos) << c.first << " -> " << r.out;
+  }
+}

@@ -1,0 +1,246 @@
+/**
+ * camera_roc_study: empirical P_D / P_F of the simulated seabed camera + real AprilTag detector
+ * against linear SNR, compared with the thesis ROC model (Eqs. 4.2-4.4):
+ *   P_D = Q_chi2_nu( Q_chi2_nu^-1(P_F) / (SNR + 1) ),  Q = chi-squared survival function (Eq. 4.3).
+ *
+ * For each SNR it renders N seeded looks with a tag (target cell) and N without (empty cell),
+ * runs the detector, and prints SNR, P_D, P_F (+ Wilson 95 % intervals) and the ROC model's P_D
+ * at the measured P_F and at the P_F upper bound. --out DIR also writes DIR/camera_roc_study.csv.
+ */
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "search_planner/camera_apriltag_detector.h"
+#include "search_planner/camera_seabed_renderer.h"
+#include "search_planner/roc.h"
+
+namespace sp = search_planner;
+
+namespace
+{
+struct Options
+{
+  int n = 200;
+  double snr_min = 0.0;
+  double snr_max = 3.0;
+  double snr_step = 0.25;
+  std::uint64_t seed = 1;
+  double nu = 4.0;
+  std::string out_dir;
+  std::string dump_dir;  ///< write the first look of each class per SNR as PNG
+  sp::CameraConfig camera;
+  sp::AprilTagDetectorConfig detector;
+};
+
+void usage()
+{
+  std::cout << "usage: camera_roc_study [--n N] [--snr-min S] [--snr-max S] [--snr-step S] [--seed K]\n"
+               "         [--nu DOF] [--out DIR] [--dump DIR] [--tag-size-m M] [--altitude-m M] [--noise-sigma-at-snr1 G]\n"
+               "         [--contrast-snr-half S] [--blur-sigma-max-px P] [--max-hamming H] [--quad-sigma P]\n"
+               "         [--quad-decimate D] [--min-decision-margin M]\n";
+}
+
+double parseD(const std::string& flag, const char* v)
+{
+  char* end = nullptr;
+  const double d = std::strtod(v, &end);
+  if (end == v || *end != '\0' || !std::isfinite(d))
+    throw std::invalid_argument(flag + ": '" + v + "' is not a number");
+  return d;
+}
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string f = argv[i];
+    if (f == "-h" || f == "--help")
+    {
+      usage();
+      std::exit(0);
+    }
+    if (i + 1 >= argc)
+      throw std::invalid_argument(f + ": missing value");
+    const char* v = argv[++i];
+    if (f == "--n")
+      o.n = static_cast<int>(parseD(f, v));
+    else if (f == "--snr-min")
+      o.snr_min = parseD(f, v);
+    else if (f == "--snr-max")
+      o.snr_max = parseD(f, v);
+    else if (f == "--snr-step")
+      o.snr_step = parseD(f, v);
+    else if (f == "--seed")
+      o.seed = static_cast<std::uint64_t>(parseD(f, v));
+    else if (f == "--nu")
+      o.nu = parseD(f, v);
+    else if (f == "--out")
+      o.out_dir = v;
+    else if (f == "--dump")
+      o.dump_dir = v;
+    else if (f == "--tag-size-m")
+      o.camera.tag_size_m = parseD(f, v);
+    else if (f == "--altitude-m")
+      o.camera.altitude_m = parseD(f, v);
+    else if (f == "--noise-sigma-at-snr1")
+      o.camera.noise_sigma_at_snr1 = parseD(f, v);
+    else if (f == "--contrast-snr-half")
+      o.camera.contrast_snr_half = parseD(f, v);
+    else if (f == "--blur-sigma-max-px")
+      o.camera.blur_sigma_max_px = parseD(f, v);
+    else if (f == "--max-hamming")
+      o.detector.max_hamming = static_cast<int>(parseD(f, v));
+    else if (f == "--quad-sigma")
+      o.detector.quad_sigma = parseD(f, v);
+    else if (f == "--quad-decimate")
+      o.detector.quad_decimate = parseD(f, v);
+    else if (f == "--min-decision-margin")
+      o.detector.min_decision_margin = parseD(f, v);
+    else
+      throw std::invalid_argument("unknown flag " + f);
+  }
+  if (o.n < 1)
+    throw std::invalid_argument("--n must be >= 1");
+  if (o.snr_min < 0.0 || o.snr_max < o.snr_min || o.snr_step <= 0.0)
+    throw std::invalid_argument("--snr-min/--snr-max/--snr-step: need 0 <= min <= max and step > 0");
+  if (o.nu <= 0.0)
+    throw std::invalid_argument("--nu must be > 0");
+  return o;
+}
+
+/** Wilson score 95 % interval for k successes of n. */
+void wilson(int k, int n, double* lo, double* hi)
+{
+  const double z = 1.959963984540054;
+  const double p = static_cast<double>(k) / n;
+  const double den = 1.0 + z * z / n;
+  const double c = (p + z * z / (2.0 * n)) / den;
+  const double h = z * std::sqrt(p * (1.0 - p) / n + z * z / (4.0 * n * n)) / den;
+  *lo = std::max(0.0, c - h);
+  *hi = std::min(1.0, c + h);
+}
+
+/** ROC model P_D at a given P_F (Eq. 4.4 with Q of Eq. 4.3), search_planner/roc.h. */
+double rocPd(double p_f, double snr, double nu) { return sp::rocDetectionProbability(p_f, snr, nu); }
+
+/** Per-look seed from (seed, SNR in milli-units, class, look): independent of N, of the SNR range and of order. */
+std::mt19937_64 lookRng(std::uint64_t seed, double snr, int with_tag, int look)
+{
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                    static_cast<std::uint32_t>(std::lround(snr * 1000.0)), static_cast<std::uint32_t>(with_tag),
+                    static_cast<std::uint32_t>(look)};
+  return std::mt19937_64(seq);
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    const Options o = parse(argc, argv);
+    const sp::SeabedRenderer renderer(o.camera);
+    const sp::AprilTagDetector detector(o.detector);
+    std::vector<double> snrs;
+    for (int k = 0;; ++k)
+    {
+      const double s = o.snr_min + k * o.snr_step;
+      if (s > o.snr_max + 1e-9)
+        break;
+      snrs.push_back(s);
+    }
+
+    std::printf("# camera_roc_study: N = %d looks per class per SNR, seed %llu, nu = %.0f, image %dx%d,\n"
+                "# altitude %.2f m, footprint %.2f m, %.4f m/px, tag %.2f m (%.1f px), family %s, max_hamming %d\n",
+                o.n, static_cast<unsigned long long>(o.seed), o.nu, o.camera.width_px, o.camera.height_px,
+                o.camera.altitude_m, o.camera.footprintWidthM(), o.camera.metresPerPixel(), o.camera.tag_size_m,
+                o.camera.tag_size_m / o.camera.metresPerPixel(), o.detector.family.c_str(), o.detector.max_hamming);
+    std::printf("%5s %6s %6s %6s %6s %6s %6s %6s %9s %9s %6s %6s\n", "SNR", "P_D", "PD_lo", "PD_hi", "P_F", "PF_lo",
+                "PF_hi", "id_ok", "ROC_PD@PF", "ROC_PD@hi", "sigma", "contr");
+    std::ofstream csv;
+    if (!o.out_dir.empty())
+    {
+      const std::string path = o.out_dir + "/camera_roc_study.csv";
+      csv.open(path);
+      if (!csv)
+        throw std::invalid_argument("--out: cannot write " + path);
+      csv << "snr,n,p_d,p_d_lo,p_d_hi,p_f,p_f_lo,p_f_hi,correct_id_rate,roc_p_d_at_p_f,roc_p_d_at_p_f_hi,"
+             "noise_sigma,contrast,blur_sigma_px\n";
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t si = 0; si < snrs.size(); ++si)
+    {
+      const double snr = snrs[si];
+      int hits = 0;
+      int correct_id = 0;
+      int false_alarms = 0;
+      for (int i = 0; i < o.n; ++i)
+      {
+        sp::LookSpec spec;
+        spec.snr = snr;
+        spec.tag_present = true;
+        spec.tag_id = i % renderer.tagCount();
+        auto rng = lookRng(o.seed, snr, 1, i);
+        const cv::Mat img = renderer.render(spec, rng);
+        const auto dets = detector.detect(img);
+        if (i == 0 && !o.dump_dir.empty())
+          cv::imwrite(o.dump_dir + "/look_snr" + std::to_string(si) + "_tag.png", img);
+        if (!dets.empty())
+        {
+          ++hits;
+          for (const auto& d : dets)
+            if (d.id == spec.tag_id)
+            {
+              ++correct_id;
+              break;
+            }
+        }
+        spec.tag_present = false;
+        auto rng0 = lookRng(o.seed, snr, 0, i);
+        const cv::Mat img0 = renderer.render(spec, rng0);
+        if (i == 0 && !o.dump_dir.empty())
+          cv::imwrite(o.dump_dir + "/look_snr" + std::to_string(si) + "_empty.png", img0);
+        if (detector.decide(img0))
+          ++false_alarms;
+      }
+      double dlo, dhi, flo, fhi;
+      wilson(hits, o.n, &dlo, &dhi);
+      wilson(false_alarms, o.n, &flo, &fhi);
+      const double p_d = static_cast<double>(hits) / o.n;
+      const double p_f = static_cast<double>(false_alarms) / o.n;
+      const double id_rate = hits > 0 ? static_cast<double>(correct_id) / hits : 0.0;
+      const double roc = rocPd(p_f, snr, o.nu);
+      const double roc_hi = rocPd(fhi, snr, o.nu);
+      const sp::SnrDegradation deg = sp::degradationForSnr(snr, o.camera);
+      std::printf("%5.2f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %9.4f %9.4f %6.1f %6.3f\n", snr, p_d, dlo, dhi, p_f,
+                  flo, fhi, id_rate, roc, roc_hi, deg.noise_sigma, deg.contrast);
+      std::fflush(stdout);
+      if (csv)
+        csv << snr << ',' << o.n << ',' << p_d << ',' << dlo << ',' << dhi << ',' << p_f << ',' << flo << ',' << fhi
+            << ',' << id_rate << ',' << roc << ',' << roc_hi << ',' << deg.noise_sigma << ',' << deg.contrast << ','
+            << deg.blur_sigma_px << '\n';
+    }
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("# %zu looks rendered + detected in %.1f s (%.2f ms per look)\n", snrs.size() * 2 * o.n, secs,
+                1000.0 * secs / (snrs.size() * 2.0 * o.n));
+    if (!o.out_dir.empty())
+      std::printf("# wrote %s/camera_roc_study.csv\n", o.out_dir.c_str());
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "camera_roc_study: " << e.what() << '\n';
+    usage();
+    return 2;
+  }
+  return 0;
+}
