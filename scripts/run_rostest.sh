@@ -9,4 +9,4 @@ mrobot_source_devel
 out="$MROBOT_WS/build/test_results"
 mkdir -p "$out/missions"
 rostest --results-base-dir="$out" --pkgdir=missions --package=missions \
-  --results-filename="rostest-$name.xml" "$test_file" "$@"
+  --results-filename="$name.xml" "$test_file" "$@"

@@ -37,6 +37,10 @@ SearchSensorNode::SearchSensorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
   truth_pub_ = nh.advertise<visualization_msgs::MarkerArray>("/search/truth", 1, true);
   odom_sub_ = nh.subscribe("/" + uuv_ + "/odom", 50, &SearchSensorNode::onOdom, this);
   wp_sub_ = nh.subscribe("/" + uuv_ + "/waypoints", 10, &SearchSensorNode::onWaypoints, this);
+  // The look happens when the vehicle reaches the cell centre: from its waypoint_reached echo
+  // (exact, even when odometry is published less often than the vehicle steps) or, for a
+  // vehicle without the echo, from the odometry entering the acceptance radius.
+  reached_sub_ = nh.subscribe("/" + uuv_ + "/waypoint_reached", 100, &SearchSensorNode::onReached, this);
   publishTruth();
   int targets = 0;
   for (auto t : sensor_->truth())
@@ -83,10 +87,31 @@ void SearchSensorNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg)
                                (p.z - w.position.z) * (p.z - w.position.z));
     if (d > r)
       break;
+    takeLooks(next_, msg->header.stamp);
+  }
+}
+
+void SearchSensorNode::onReached(const mrobot_msgs::Waypoint::ConstPtr& msg)
+{
+  if (!msg->vehicle.empty() && msg->vehicle != uuv_)
+    return;
+  const std::size_t k = msg->index;
+  if (k < next_ || k >= cells_.size())
+    return;  // already looked at, or an echo of an older list
+  const auto& w = list_.waypoints[k];
+  if (std::abs(w.position.x - msg->position.x) > 1e-3 || std::abs(w.position.y - msg->position.y) > 1e-3)
+    return;  // an echo of an older list with the same index
+  takeLooks(k, msg->header.stamp);
+}
+
+void SearchSensorNode::takeLooks(std::size_t last, const ros::Time& stamp)
+{
+  while (next_ <= last && next_ < cells_.size())
+  {
     const int cell = cells_[next_++];
     const Look l = sensor_->look(cell);
     mrobot_msgs::CellDetection out;
-    out.header.stamp = msg->header.stamp;
+    out.header.stamp = stamp;
     out.header.frame_id = frame_id_;
     out.vehicle = uuv_;
     out.cell_index = static_cast<std::uint32_t>(cell);

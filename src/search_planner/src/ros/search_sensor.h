@@ -5,6 +5,7 @@
 #include "search_planner/roc_sensor.h"
 #include "search_planner/search_mission.h"
 
+#include <mrobot_msgs/Waypoint.h>
 #include <mrobot_msgs/WaypointList.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -36,6 +37,10 @@ public:
 
 private:
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
+  /** The simulator's (or vehicle's) echo of a reached waypoint: looks up to and including it. */
+  void onReached(const mrobot_msgs::Waypoint::ConstPtr& msg);
+  /** Takes the looks of list positions next_ .. last (inclusive), in order. */
+  void takeLooks(std::size_t last, const ros::Time& stamp);
   void onWaypoints(const mrobot_msgs::WaypointList::ConstPtr& msg);
   void publishTruth();
 
@@ -48,7 +53,7 @@ private:
   mrobot_msgs::WaypointList list_;
   std::vector<int> cells_;
   std::size_t next_ = 0;
-  ros::Subscriber odom_sub_, wp_sub_;
+  ros::Subscriber odom_sub_, wp_sub_, reached_sub_;
   ros::Publisher det_pub_, truth_pub_;
 };
 

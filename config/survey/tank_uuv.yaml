@@ -1,0 +1,13 @@
+# vehicle_sim_node config of the survey UUV (tank), dead reckoning 3 % of distance.
+name: uuv
+type: uuv
+seed: 23
+step_s: 0.05
+initial_pose: {x: -3.5, y:  3.5, z:  -0.5, yaw: 0.0}
+uuv:
+  cruise_speed_mps: 0.3
+  max_turn_rate_rad_s: 0.5
+  max_depth_m: 3.5
+  dead_reckoning:
+    drift_fraction: 0.03
+    direction_walk_rad_per_sqrt_m: 0.01

@@ -1,0 +1,115 @@
+# Bedford Basin world of the chapter-5 tracking trials (thesis Sec. 5.2, Figs. 5.8/5.9,
+# Tables 5.2/5.3). Frame: `map` ENU, x along the basin's long side, origin at the entrance
+# from the Narrows, metres. Fig. 5.8/5.9 are not in the text; the boundary below is a
+# simplified outline chosen to contain configurations 1/2 and trajectories T1-T3 (see
+# docs/fidelity/tracking_planner.md for the choices).
+#
+# Sections:
+#   boundary        polygon [[x, y], ...] (m)
+#   defaults        every MissionConfig section with its default (trials may override any)
+#   configurations  beacon / UUV start positions per configuration (Table 5.2)
+#   trajectories    target trajectories (Table 5.3); heading_change_deg + = port (CCW)
+#   environments    acoustic environments (spreading law + ambient noise level)
+
+boundary:
+  - [-300, 200]
+  - [600, -200]
+  - [3000, -300]
+  - [6000, 0]
+  - [8000, 800]
+  - [8300, 2500]
+  - [7500, 4200]
+  - [5000, 4600]
+  - [2500, 4200]
+  - [800, 3300]
+  - [-300, 1800]
+
+defaults:
+  mission:
+    ping_period_s: 10.0          # all three sensors ping together (not given in the thesis)
+    first_ping_s: 1.0
+    max_duration_s: 12000.0      # cap; the mission normally ends when the target reaches end_x
+    sample_period_s: 1.0         # RMSE sampled each second (Sec. 5.3)
+    planning_period_s: 1.0       # how often the UUV policy is asked for a plan
+    waypoint_acceptance_m: 5.0
+    lead_index: 0                # UUV 1 / beacon 1 receives all reports
+    detection_dof: 4             # chi-squared nu of the ROC (Eq. 4.4)
+    detection_prior: 0.5         # prior of the information measure (Eq. 4.30)
+    policy: qlearning            # policy for --solution uuv when the UUVs move
+  acoustics:
+    frequency_khz: 24.0          # WHOI micromodem
+    power_w: 100.0               # -> SL = 190.8 dB (Eq. 5.5)
+    temperature_c: 10.0
+    salinity_ppt: 35.0
+    ph: 8.0
+    depth_m: 40.0                # constant-depth channel
+    transition_range_m: 40.0     # mixed spreading: spherical to the 40 m depth, cylindrical beyond
+    # absorption_override_db_per_km: 3.0   # uncomment to bypass Ainslie & McColm
+    target:                      # Victoria-class submarine as a prism (Eq. 5.6)
+      length_m: 70.86
+      beam_m: 7.6
+      draught_m: 5.5
+      aspect_model: facet        # facet | projected
+      # broadside_ts_db: 25.0    # uncomment to calibrate broadside TS to the thesis's 25 dB
+  channel:
+    sound_speed_mps: 1500.0
+    range_sigma_m: 1.0           # "1 m variance" -> sigma = 1 m
+    max_range_m: 6000.0          # listening window; false-alarm ranges uniform in it
+    comm_snr_threshold_db: 0.0   # "SNR above 1" read as linear 1 = 0 dB
+    modem_latency_s: 0.0
+  tracker:
+    mode: trilateration          # trilateration (thesis) | ranges (range likelihoods)
+    expected_reports: 3
+    cycle_timeout_s: 10.0
+    compensate_delay: false
+    max_residual_sigma: 4.0
+    reinit_gate_sigma: 6.0
+    prior_position: [0.0, 1000.0]   # target known to enter from the Narrows
+    prior_sigma_m: 300.0
+    reinit_on_first_fix: true
+    use_sensor_model: true       # ranges mode: detection probabilities + misses in the likelihood
+    trilateration:
+      max_gdop: 20.0
+    filter:
+      num_particles: 1000
+      init_sigma_m: 10.0
+      position_diffusion_m_per_sqrt_s: 1.0
+      velocity_sigma_mps: 0.3
+      unknown_velocity_sigma_mps: 1.5
+      velocity_window_s: 120.0
+      min_velocity_baseline_s: 5.0
+      max_speed_mps: 5.0
+      resample_ess_fraction: 1.0
+      outlier_probability: 0.05
+      outlier_extent_m: 6000.0
+  pcrlb:
+    accel_psd_m2_s3: 1.0e-4
+    prior_position_sigma_m: 300.0
+    prior_velocity_sigma_mps: 1.0
+  planner:                       # Table 5.1, passed verbatim to the UUV policy (issue #7)
+    max_lookahead: 7
+    payout_map_m: 3000.0
+    cell_m: 40.0
+    gamma: 0.5
+    reward_gain: 6.0
+    epsilon: 0.4
+    alpha: 0.1
+    velocity_change_pct: 20.0
+    heading_change_pct: 20.0
+
+configurations:                  # Table 5.2
+  "1": [[700, 700], [700, 2700], [2000, 2000]]      # yellow
+  "2": [[1500, 700], [1500, 2700], [5700, 3000]]    # green
+
+trajectories:                    # Table 5.3 (start and end_x chosen, see fidelity doc)
+  T1: {start: [0, 1000], initial_heading_deg: 9.0, change_x_m: 4000.0, heading_change_deg: 0.0, end_x_m: 7000.0}
+  T2: {start: [0, 1000], initial_heading_deg: 0.0, change_x_m: 4000.0, heading_change_deg: 17.0, end_x_m: 7000.0}
+  T3: {start: [0, 1000], initial_heading_deg: 32.0, change_x_m: 4000.0, heading_change_deg: -34.0, end_x_m: 7000.0}
+
+environments:
+  spherical_55: {spreading: spherical, noise_level_db: 55.0}    # Table 5.4
+  spherical_80: {spreading: spherical, noise_level_db: 80.0}
+  # Table 5.5 "cylindrical": spherical to the 40 m depth, then cylindrical (the reading that
+  # reproduces its -1.3 dB one-way SNR at 6 km); set spreading: cylindrical for pure Eq. 5.8.
+  cylindrical_85: {spreading: mixed, noise_level_db: 85.0}
+  cylindrical_110: {spreading: mixed, noise_level_db: 110.0}

@@ -1,0 +1,14 @@
+# vehicle_sims/vehicle_sim_node for the tracked target (launch/tracking.launch).
+# tracking_scenario_node resets it to the trial's trajectory start and sends its legs
+# (Table 5.3) as waypoints at the trial's speed (before that it drifts east on its own).
+name: target
+type: target
+step_s: 0.2
+path_period_s: 10.0
+initial_pose: {x: 0.0, y: 1000.0, z: -20.0, yaw: 0.0}
+target:
+  mode: scripted
+  legs: []
+  speed_mps: 1.0288
+  max_turn_rate_rad_s: 0.0
+  acceptance_radius_m: 1.0

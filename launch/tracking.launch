@@ -1,0 +1,87 @@
+<!-- Three UUVs tracking an evasive target (thesis ch. 5, Algorithm 3), and/or the fixed LBL
+     array with the same sensor model and estimator, on one simulated target.
+     roslaunch launch/tracking.launch trial:=1 solution:=both rviz:=true -->
+<launch>
+  <arg name="trial" default="1" doc="trial id of config/tracking/trials.yaml (0-37)"/>
+  <arg name="solution" default="uuv" doc="uuv (3 mobile UUVs) | lbl (fixed beacons) | both (side by side)"/>
+  <arg name="seed" default="1"/>
+  <arg name="trials_file" default="" doc="trials YAML (default: the shipped config/tracking/trials.yaml)"/>
+  <arg name="max_duration_s" default="0" doc="stop the mission earlier than the trial's end (0 = trial's)"/>
+  <arg name="rate" default="20" doc="sim time runs this many times faster than real time"/>
+  <arg name="record" default="false"/>
+  <arg name="bag" default="$(dirname)/../results/tracking/tracking.bag"/>
+  <arg name="rviz" default="false"/>
+  <arg name="uuv" value="$(eval solution in ('uuv', 'both'))"/>
+  <arg name="lbl" value="$(eval solution in ('lbl', 'both'))"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <node pkg="vehicle_sims" type="sim_clock_node" name="sim_clock">
+    <param name="rate" value="$(arg rate)"/>
+    <param name="step_s" value="0.1"/>
+  </node>
+  <group ns="target">
+    <node pkg="vehicle_sims" type="vehicle_sim_node" name="sim" required="true">
+      <rosparam command="load" file="$(dirname)/../config/tracking/target_ros.yaml"/>
+    </node>
+  </group>
+  <node pkg="mrobot" type="tracking_scenario_node" name="tracking_scenario">
+    <param name="trial" value="$(arg trial)"/>
+    <param name="solution" value="$(eval 'uuv' if uuv else 'lbl')"/>
+    <param if="$(eval trials_file != '')" name="trials_file" value="$(arg trials_file)"/>
+  </node>
+
+  <group if="$(arg uuv)">
+    <group ns="uuv1"><node pkg="vehicle_sims" type="vehicle_sim_node" name="sim" required="true">
+      <rosparam command="load" file="$(dirname)/../config/tracking/uuv_ros.yaml"/>
+      <param name="name" value="uuv1"/><param name="seed" value="1"/></node></group>
+    <group ns="uuv2"><node pkg="vehicle_sims" type="vehicle_sim_node" name="sim" required="true">
+      <rosparam command="load" file="$(dirname)/../config/tracking/uuv_ros.yaml"/>
+      <param name="name" value="uuv2"/><param name="seed" value="2"/></node></group>
+    <group ns="uuv3"><node pkg="vehicle_sims" type="vehicle_sim_node" name="sim" required="true">
+      <rosparam command="load" file="$(dirname)/../config/tracking/uuv_ros.yaml"/>
+      <param name="name" value="uuv3"/><param name="seed" value="3"/></node></group>
+    <node pkg="tracking_planner" type="acoustic_channel_node" name="acoustic_channel">
+      <param name="trial" value="$(arg trial)"/>
+      <param name="solution" value="uuv"/>
+      <param if="$(eval trials_file != '')" name="trials_file" value="$(arg trials_file)"/>
+      <param name="seed" value="$(arg seed)"/>
+      <param name="ranges_topic" value="/uuv1/ranges"/>
+    </node>
+    <node pkg="mrobot" type="mrobot_node" name="mrobot" output="screen">
+      <param name="mission" value="tracking"/>
+      <param name="trial" value="$(arg trial)"/>
+      <param name="solution" value="uuv"/>
+      <param name="seed" value="$(arg seed)"/>
+      <param if="$(eval trials_file != '')" name="trials_file" value="$(arg trials_file)"/>
+      <param name="max_duration_s" value="$(arg max_duration_s)"/>
+      <param name="ranges_topic" value="/uuv1/ranges"/>
+      <param name="out_ns" value="/tracking"/>
+      <param name="status_topic" value="/mrobot/status"/>
+    </node>
+  </group>
+
+  <group if="$(arg lbl)">
+    <node pkg="tracking_planner" type="acoustic_channel_node" name="acoustic_channel_lbl">
+      <param name="trial" value="$(arg trial)"/>
+      <param name="solution" value="lbl"/>
+      <param if="$(eval trials_file != '')" name="trials_file" value="$(arg trials_file)"/>
+      <param name="seed" value="$(eval int(seed) + 1000)"/>
+      <param name="ranges_topic" value="/lbl/ranges"/>
+    </node>
+    <node pkg="mrobot" type="mrobot_node" name="mrobot_lbl" output="screen">
+      <param name="mission" value="tracking"/>
+      <param name="trial" value="$(arg trial)"/>
+      <param name="solution" value="lbl"/>
+      <param name="seed" value="$(arg seed)"/>
+      <param if="$(eval trials_file != '')" name="trials_file" value="$(arg trials_file)"/>
+      <param name="max_duration_s" value="$(arg max_duration_s)"/>
+      <param name="ranges_topic" value="/lbl/ranges"/>
+      <param name="out_ns" value="$(eval '/tracking_lbl' if uuv else '/tracking')"/>
+      <param name="status_topic" value="$(eval '/mrobot_lbl/status' if uuv else '/mrobot/status')"/>
+    </node>
+  </group>
+
+  <node if="$(arg record)" pkg="mrobot" type="record_mission" name="recorder"
+        args="$(arg bag) /clock /tf /rosout /mrobot/status /mrobot_lbl/status /target/odom /target/path /uuv1/odom /uuv2/odom /uuv3/odom /uuv1/path /uuv2/path /uuv3/path /uuv1/waypoints /uuv2/waypoints /uuv3/waypoints /uuv1/ranges /lbl/ranges /tracking/estimate /tracking/particles /tracking/payout /tracking/markers /tracking/estimate_path /tracking_lbl/estimate /tracking_lbl/estimate_path /tracking_lbl/markers /tracking/scenario_start"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/tracking.rviz"/>
+</launch>

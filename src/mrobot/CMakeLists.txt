@@ -1,0 +1,148 @@
+cmake_minimum_required(VERSION 3.10)
+project(mrobot)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs mrobot_msgs vehicle_sims cv_bridge
+  search_planner tracking_planner)
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES mrobot_core
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs mrobot_msgs vehicle_sims cv_bridge
+    search_planner tracking_planner
+  DEPENDS EIGEN3 OpenCV
+)
+
+set(MROBOT_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+# Shipped survey configs (workspace config/survey), resolved through symlinked workspaces.
+get_filename_component(MROBOT_PKG_REAL_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+get_filename_component(MROBOT_CONFIG_DIR "${MROBOT_PKG_REAL_DIR}/../../config/survey" ABSOLUTE)
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+
+# vehicle_sims' ROS-free core (its kinematic models) for the lockstep harness: by target when
+# built in the same workspace, else the installed library.
+if(TARGET vehicle_sims_core)
+  set(VEHICLE_SIMS_CORE vehicle_sims_core)
+else()
+  find_library(VEHICLE_SIMS_CORE vehicle_sims_core PATHS ${vehicle_sims_LIBRARY_DIRS} ${CATKIN_DEVEL_PREFIX}/lib)
+endif()
+
+# --- ROS-free core (no roscpp): geometry, planners, CNA, footprint, mission engine ---
+add_library(mrobot_core
+  src/footprint.cpp
+  src/target.cpp
+  src/camera_model.cpp
+  src/target_renderer.cpp
+  src/footprint_extractor.cpp
+  src/uav_spiral_planner.cpp
+  src/boustrophedon_planner.cpp
+  src/cna_error_model.cpp
+  src/cna_planner.cpp
+  src/cna_model_comparison.cpp
+  src/range_simulator.cpp
+  src/survey_mission.cpp
+  src/param_source.cpp
+  src/survey_config.cpp
+)
+target_compile_options(mrobot_core PRIVATE ${MROBOT_WARNINGS})
+target_link_libraries(mrobot_core ${OpenCV_LIBRARIES} yaml-cpp)
+set_target_properties(mrobot_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Lockstep batch harness (ROS-free: mrobot_core + vehicle_sims_core).
+add_library(mrobot_batch src/survey_batch.cpp)
+target_compile_options(mrobot_batch PRIVATE ${MROBOT_WARNINGS})
+target_link_libraries(mrobot_batch mrobot_core ${VEHICLE_SIMS_CORE})
+
+# --- ROS layer: survey mission ---
+add_library(mrobot_ros
+  src/ros/conversions.cpp
+  src/ros/survey_params.cpp
+  src/ros/survey_mission_ros.cpp
+  src/ros/survey_markers.cpp
+  src/ros/mission_factory.cpp
+  src/ros/uav_camera_sim.cpp
+)
+target_compile_options(mrobot_ros PRIVATE ${MROBOT_WARNINGS})
+target_link_libraries(mrobot_ros mrobot_core ${catkin_LIBRARIES} ${OpenCV_LIBRARIES})
+add_dependencies(mrobot_ros ${catkin_EXPORTED_TARGETS})
+
+# --- search/tracking missions (lead) ---
+# The search mission (thesis ch. 4) drives search_planner::SearchMission; the tracking mission
+# (ch. 5) drives tracking_planner's tracker and collaborative planner. Both are registered in
+# src/ros/mission_factory.cpp.
+target_sources(mrobot_ros PRIVATE
+  src/ros/search_params.cpp
+  src/ros/search_mission_ros.cpp
+  src/ros/tracking_mission_ros.cpp)
+# sets up a tracking trial on the simulators (start poses, target trajectory)
+add_executable(tracking_scenario_node nodes/tracking_scenario_node.cpp)
+target_compile_options(tracking_scenario_node PRIVATE ${MROBOT_WARNINGS})
+target_link_libraries(tracking_scenario_node ${catkin_LIBRARIES})
+add_dependencies(tracking_scenario_node ${catkin_EXPORTED_TARGETS})
+install(TARGETS tracking_scenario_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# bash: found by rosrun/roslaunch in the package folder; installed as a plain program
+install(PROGRAMS scripts/record_mission DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+if(CATKIN_ENABLE_TESTING)
+  # rostest node of test/search_*.test (end-to-end search missions, ROS vs batch)
+  catkin_add_executable_with_gtest(search_mission_check test/search_mission_check.cpp EXCLUDE_FROM_ALL)
+  if(TARGET search_mission_check)
+    target_compile_options(search_mission_check PRIVATE ${MROBOT_WARNINGS})
+    target_link_libraries(search_mission_check mrobot_ros ${catkin_LIBRARIES})
+    add_dependencies(tests search_mission_check)
+  endif()
+endif()
+# --- end search/tracking missions ---
+
+add_executable(mrobot_node nodes/mrobot_node.cpp)
+target_compile_options(mrobot_node PRIVATE ${MROBOT_WARNINGS})
+target_link_libraries(mrobot_node mrobot_ros mrobot_core ${catkin_LIBRARIES})
+
+add_executable(uav_camera_sim_node nodes/uav_camera_sim_node.cpp)
+target_compile_options(uav_camera_sim_node PRIVATE ${MROBOT_WARNINGS})
+target_link_libraries(uav_camera_sim_node mrobot_ros mrobot_core ${catkin_LIBRARIES})
+
+# --- CLIs ---
+add_executable(survey_study tools/survey_study.cpp)
+target_compile_options(survey_study PRIVATE ${MROBOT_WARNINGS})
+target_link_libraries(survey_study mrobot_batch mrobot_core)
+target_compile_definitions(survey_study PRIVATE MROBOT_CONFIG_DIR="${MROBOT_CONFIG_DIR}")
+
+install(TARGETS mrobot_core mrobot_batch mrobot_ros
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS mrobot_node uav_camera_sim_node survey_study
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/
+  DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+catkin_install_python(PROGRAMS test/survey_mission_check.py test/survey_config_check.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(test_mrobot_core
+    test/test_footprint.cpp
+    test/test_planners.cpp
+    test/test_cna.cpp
+    test/test_main.cpp)
+  target_compile_options(test_mrobot_core PRIVATE ${MROBOT_WARNINGS})
+  target_link_libraries(test_mrobot_core mrobot_core)
+
+  catkin_add_gtest(test_survey_mission test/test_survey_mission.cpp test/test_main.cpp)
+  target_compile_options(test_survey_mission PRIVATE ${MROBOT_WARNINGS})
+  target_link_libraries(test_survey_mission mrobot_batch mrobot_core)
+  target_compile_definitions(test_survey_mission PRIVATE MROBOT_CONFIG_DIR="${MROBOT_CONFIG_DIR}")
+
+  # test/survey_mission.test (top level) runs through the workspace CTest (CMakeLists.txt at the root)
+  add_rostest(test/survey_config_validation.test)
+endif()

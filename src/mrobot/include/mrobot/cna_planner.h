@@ -1,0 +1,159 @@
+#pragma once
+/** @file cna_planner.h  Adaptive CNA heading planner with distance penalties (Algorithm 1, Fig. 3.4). */
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mrobot/cna_error_model.h"
+#include "mrobot/footprint.h"
+#include "mrobot/target.h"
+
+namespace mrobot {
+
+struct CnaConfig {
+  double period_s = 10.0;               ///< [s] tau, Alg. 1 runs every 10 s
+  double speed_mps = 0.25;              ///< [m/s] s^CNA (Eq. 1)
+  double max_turn_rate_rad_s = 0.157;   ///< [rad/s] bounds the heading options to +-rate*tau
+  int num_headings = 9;                 ///< A options, evenly spaced (odd: includes 0)
+  std::string error_model = "ellipse";  ///< "ellipse" (Eqs. 2-4) | "ekf"
+  double alpha_m2_per_s = 0.001;        ///< [m^2/s] DR variance growth (Eq. 4)
+  double range_sigma_m = 0.1;           ///< [m] range noise
+  double acoustic_range_m = 100.0;      ///< [m] ranges are received within this distance
+  double initial_error_m = 0.3;         ///< [m] initial 1-sigma error per axis
+  double min_dist_m = 1.5;              ///< [m] Eq. 7: closer to a team-mate is penalised
+  double max_dist_m = 12.0;             ///< [m] Eq. 8: farther from a team-mate is penalised
+  double min_standoff_m = 1.5;          ///< [m] Eq. 9: closer to the target footprint is penalised
+  double comms_range_m = 20.0;          ///< [m] Eq. 10: farther from the command ship is penalised
+  Vec2 command_ship{-7.0, 0.0};         ///< [m] command ship / topside station position
+  bool cumulative_penalties = true;     ///< true: every violated penalty applies; false: the
+                                        ///< thesis's if/elseif chain (first violated only)
+  bool hard_constraints = true;         ///< stand-off, comms range, tank wall and collision
+                                        ///< are constraints (options violating them are dropped
+                                        ///< while a feasible one exists)
+  bool lookahead = true;                ///< feasible = this step and some next step feasible
+  int path_samples = 10;                ///< samples along a step for the hard constraints
+  double vehicle_turn_rate_rad_s = 0.0; ///< [rad/s] the USV's physical turn rate: > 0 turns at
+                                        ///< this rate, then runs straight (0: Eq. 1's instant turn)
+  double constraint_margin_m = 0.2;     ///< [m] hard constraints hold with this margin
+  /** @throws std::invalid_argument naming the bad field. */
+  void validate() const;
+};
+
+/** A team-mate as the CNA sees it (estimate and velocity in `map`). */
+struct CnaTeammate {
+  std::string name;
+  Vec3 position{0.0, 0.0, 0.0};  ///< [m]
+  Vec3 velocity{0.0, 0.0, 0.0};  ///< [m/s]
+  bool dead_reckoning = false;   ///< true: its error enters the cost (UUV); false: penalties only
+};
+
+/** Target region for Eq. 9: the footprint once measured, else a circle around the report. */
+struct TargetRegion {
+  bool has_footprint = false;
+  Footprint footprint;
+  Vec2 centre{0.0, 0.0};
+  double radius_m = 0.0;
+  /** Horizontal distance [m] from p to the target (0 inside). */
+  double distance(const Vec2& p) const;
+};
+
+/** Which penalties (Eqs. 7-10, + tank wall) apply. */
+struct CnaPenalties {
+  bool too_close = false;  ///< Eq. 7
+  bool too_far = false;    ///< Eq. 8
+  bool standoff = false;   ///< Eq. 9
+  bool comms = false;      ///< Eq. 10
+  bool boundary = false;   ///< tank wall (extension)
+  bool any() const { return too_close || too_far || standoff || comms || boundary; }
+};
+
+/** Distances of one candidate end position that drive the penalties [m]. */
+struct PenaltyInputs {
+  double d_mate_min = 1e18;
+  double d_mate_max = 0.0;
+  double d_target = 1e18;
+  double d_ship = 0.0;
+  double boundary_excess = -1.0;  ///< > 0: beyond the usable tank radius
+};
+
+/**
+ * Apply Eqs. 7-10 to a cost C:
+ *  Eq. 7  d_min < min_dist      : C = 2 (C + 2 (min_dist - d_min))
+ *  Eq. 8  d_max > max_dist      : C = 2 (C + (d_max - max_dist))
+ *  Eq. 9  d_tgt < min_standoff  : C = 2 (C + 2 (min_standoff - d_tgt))
+ *  Eq. 10 d_ship > comms_range  : C = 2 (C + (d_ship - comms_range))
+ *  wall   excess > 0            : C = 2 (C + 2 excess)
+ * @param fired out: penalties that were applied (chain mode: the first violated only)
+ */
+double applyPenalties(double cost, const PenaltyInputs& in, const CnaConfig& cfg, CnaPenalties* fired);
+
+/** One evaluated heading option. */
+struct HeadingOption {
+  double delta_rad = 0.0;    ///< heading change
+  double heading_rad = 0.0;  ///< psi_{t+1} (Eq. 1)
+  Vec2 position{0.0, 0.0};   ///< x_{t+1} (Eq. 1)
+  double error_cost = 0.0;   ///< Eq. 6 [m^2]
+  double cost = 0.0;         ///< after Eqs. 7-10
+  PenaltyInputs distances;
+  CnaPenalties violated;     ///< conditions that hold at x_{t+1}
+  CnaPenalties fired;        ///< penalties applied
+  bool feasible = true;      ///< hard constraints hold along the step (and lookahead)
+  double violation_m = 0.0;  ///< [m] worst hard-constraint violation along this step (0 if none)
+};
+
+/** Algorithm 1. Holds one error model per dead-reckoning team-mate. */
+class CnaPlanner {
+ public:
+  /** @throws std::invalid_argument on a bad config. */
+  explicit CnaPlanner(const CnaConfig& cfg);
+
+  const CnaConfig& config() const { return cfg_; }
+  /**
+   * USV position after `s` seconds of a step from p0 with yaw0, commanded to `heading`
+   * (Eq. 1; with vehicle_turn_rate_rad_s > 0 the turn takes time) [m].
+   */
+  Vec2 propagate(const Vec2& p0, double yaw0, double heading, double s) const;
+  /** Heading changes delta_i [rad], i = 1..A. */
+  std::vector<double> headingOptions() const;
+
+  /** Evaluate every option from the USV pose `usv` (Eqs. 1-10). */
+  std::vector<HeadingOption> evaluate(const Pose2& usv, const std::vector<CnaTeammate>& mates,
+                                      const TargetRegion& target, const Environment& env);
+  /** Pick the least-cost feasible option (ties: smallest |delta|); if none is feasible, the one
+   *  with the smallest constraint violation (then the least cost). */
+  static const HeadingOption& choose(const std::vector<HeadingOption>& options);
+  /** evaluate + choose. */
+  HeadingOption plan(const Pose2& usv, const std::vector<CnaTeammate>& mates, const TargetRegion& target,
+                     const Environment& env);
+
+  /**
+   * Goal seeking with the same options and hard constraints (used to bring the USV to the
+   * rendezvous): the feasible option whose end position is closest to `goal`.
+   */
+  HeadingOption planToward(const Pose2& usv, const Vec2& goal, const std::vector<CnaTeammate>& mates,
+                           const TargetRegion& target, const Environment& env) const;
+
+  /** Advance the error models to the actual positions after a step; range[j]: fix delivered to mate j. */
+  void commit(const Vec2& usv, const std::vector<CnaTeammate>& mates, const std::vector<bool>& range);
+  /** Modelled rms error [m] of a team-mate (0 if unknown). */
+  double modelledError(const std::string& name) const;
+
+ private:
+  TeammateErrorModel& model(const std::string& name, const Vec2& usv, const Vec2& mate);
+  bool stepFeasible(const Vec2& p0, double yaw0, double heading, const std::vector<CnaTeammate>& mates, double t0,
+                    const TargetRegion& target, const Environment& env) const {
+    return stepViolation(p0, yaw0, heading, mates, t0, target, env) <= 0.0;
+  }
+  /** [m] worst violation of the hard constraints (with margin) along a step; <= 0: feasible. */
+  double stepViolation(const Vec2& p0, double yaw0, double heading, const std::vector<CnaTeammate>& mates,
+                       double t0, const TargetRegion& target, const Environment& env) const;
+  void finishOption(HeadingOption& o, const Pose2& usv, const std::vector<CnaTeammate>& mates,
+                    const TargetRegion& target, const Environment& env) const;
+
+  CnaConfig cfg_;
+  ErrorModelParams params_;
+  std::map<std::string, std::unique_ptr<TeammateErrorModel>> models_;
+};
+
+}  // namespace mrobot

@@ -1,0 +1,44 @@
+#pragma once
+/** @file geometry.h  Small ENU geometry helpers shared by the survey core (ROS-free). */
+#include <Eigen/Core>
+#include <cmath>
+
+namespace mrobot {
+
+using Vec2 = Eigen::Vector2d;
+using Vec3 = Eigen::Vector3d;
+
+constexpr double kPi = 3.14159265358979323846;
+
+/** Wrap an angle to (-pi, pi] [rad]. */
+inline double wrapAngle(double a_rad) {
+  a_rad = std::fmod(a_rad + kPi, 2.0 * kPi);
+  if (a_rad <= 0.0) a_rad += 2.0 * kPi;
+  return a_rad - kPi;
+}
+
+/** Planar pose in `map` (ENU): position [m] and yaw [rad, CCW from east]. */
+struct Pose2 {
+  Vec2 position{0.0, 0.0};
+  double yaw_rad = 0.0;
+};
+
+/** Vehicle pose: 3D position [m] (z up) and yaw [rad]; roll/pitch are not modelled. */
+struct Pose3 {
+  Vec3 position{0.0, 0.0, 0.0};
+  double yaw_rad = 0.0;
+};
+
+/** True if every component is finite. */
+template <typename Derived>
+inline bool allFinite(const Eigen::MatrixBase<Derived>& m) {
+  return m.allFinite();
+}
+
+/** Rotate a planar vector by yaw [rad]. */
+inline Vec2 rotate(const Vec2& v, double yaw_rad) {
+  const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+  return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
+}
+
+}  // namespace mrobot

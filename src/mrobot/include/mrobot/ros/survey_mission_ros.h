@@ -1,0 +1,80 @@
+#pragma once
+/**
+ * @file survey_mission_ros.h
+ * ROS layer of the survey mission (thesis ch. 3): loads the config from the private
+ * namespace, feeds the latest vehicle poses into SurveyMission on a sim-time timer, extracts
+ * the footprint from the UAV camera images, publishes waypoints, USV headings, CNA range
+ * fixes, status, footprint, plans and rviz markers. Callbacks only store.
+ */
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <random>
+
+#include <mrobot_msgs/Waypoint.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+
+#include "mrobot/footprint_extractor.h"
+#include "mrobot/range_simulator.h"
+#include "mrobot/ros/mission_ros.h"
+#include "mrobot/survey_mission.h"
+
+namespace mrobot {
+
+class SurveyMissionRos : public MissionRos {
+ public:
+  /** Never throws on bad parameters: logs ROS_ERROR, publishes state FAULT and stays idle. */
+  SurveyMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+  std::string name() const override { return "survey"; }
+  /** True if the configuration was accepted and the mission runs. */
+  bool ok() const { return mission_ != nullptr; }
+
+ private:
+  struct VehicleIo {
+    std::string name;
+    ros::Subscriber est_sub, truth_sub, reached_sub;
+    ros::Publisher wp_pub;
+    std::optional<Pose3> est, truth;
+    ros::Time est_stamp;
+  };
+
+  void onTimer(const ros::TimerEvent&);
+  void onStatusTimer(const ros::TimerEvent&);
+  void onMarkerTimer(const ros::TimerEvent&);
+  void execute(const MissionCommands& cmd, const ros::Time& now);
+  void tryFootprint(const ros::Time& now);
+  void doRanging(const ros::Time& now);
+  void publishStatus(const ros::Time& now);
+  void publishPlans(const ros::Time& now);
+  std::optional<Pose3> uavPoseAt(const ros::Time& stamp) const;
+
+  ros::NodeHandle nh_, pnh_;
+  std::unique_ptr<SurveyMission> mission_;
+  std::string fault_;
+  std::map<std::string, VehicleIo> io_;
+  ros::Subscriber image_sub_, info_sub_;
+  ros::Publisher status_pub_, heading_pub_, range_pub_, footprint_pub_, marker_pub_, photo_pub_;
+  std::map<std::string, ros::Publisher> plan_pubs_;
+  ros::Timer timer_, status_timer_, marker_timer_;
+
+  sensor_msgs::ImageConstPtr image_;
+  ros::Time image_used_;
+  std::optional<CameraModel> info_camera_;
+  std::deque<std::pair<ros::Time, Pose3>> uav_history_;
+  FootprintExtractor extractor_;
+  std::unique_ptr<RangeSimulator> ranger_;
+  bool simulate_ranging_ = true;
+  ros::Time next_range_;
+  double range_sigma_m_ = 0.05;
+  double stale_timeout_s_ = 2.0;
+  double start_delay_s_ = 0.0;  ///< [s] sim time to wait after the first tick before starting
+  ros::Time first_tick_;
+  unsigned plans_published_ = 0;
+  SurveyState last_state_ = SurveyState::kWaitForTeam;
+};
+
+}  // namespace mrobot

@@ -1,0 +1,36 @@
+#pragma once
+/** @file survey_config.h  Survey mission configuration from parameters (ROS or YAML). */
+#include "mrobot/param_source.h"
+#include "mrobot/survey_batch.h"
+#include "mrobot/survey_mission.h"
+#include "mrobot/target.h"
+
+namespace mrobot {
+
+/**
+ * Mission config: starts from the struct defaults and overlays the keys found
+ * (see config/survey/mission.yaml for the full list), then validates.
+ * @throws std::invalid_argument naming the bad/mistyped parameter.
+ */
+SurveyMissionConfig loadSurveyMissionConfig(const ParamSource& p);
+/** Ground-truth target (`target_truth.*`) rendered by the camera simulator. */
+TargetModel loadTargetModel(const ParamSource& p);
+/** Camera intrinsics (`camera.width_px`, `height_px`, `hfov_rad`). */
+CameraModel loadCameraModel(const ParamSource& p);
+/**
+ * One vehicle's batch settings from a vehicle_sims node config (`initial_pose.*`,
+ * `<type>.cruise_speed_mps`, `<type>.max_turn_rate_rad_s`, `uuv.dead_reckoning.*`).
+ */
+BatchVehicle loadBatchVehicle(const ParamSource& p, const std::string& type);
+
+}  // namespace mrobot
+
+namespace mrobot {
+/**
+ * Batch configuration from the shipped YAML files: <dir>/mission.yaml overlaid by
+ * <dir>/target_<target>.yaml (mission + ground truth), and <dir>/<env>_{uav,usv,uuv}.yaml
+ * (vehicle starts and limits), env = "tank" if environment.bounded else "open_water".
+ * @throws std::invalid_argument naming the file or parameter.
+ */
+BatchConfig loadBatchConfig(const std::string& config_dir, const std::string& target);
+}  // namespace mrobot

@@ -1,0 +1,25 @@
+// mrobot_node: the mission planner hosted on the USV. ~mission ("survey" | "search" |
+// "tracking") selects the mission; an unknown mission is reported and the node exits 1.
+#include <ros/ros.h>
+
+#include "mrobot/ros/mission_ros.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "mrobot");
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  std::string mission;
+  if (!pnh.getParam("mission", mission)) {
+    ROS_ERROR_STREAM("mrobot_node: required parameter " << pnh.resolveName("mission")
+                                                        << " is missing (survey | search | tracking)");
+    return 1;
+  }
+  std::unique_ptr<mrobot::MissionRos> m = mrobot::makeMission(mission, nh, pnh);
+  if (!m) {
+    ROS_ERROR_STREAM("mrobot_node: unknown mission '" << mission << "' (~mission: survey | search | tracking)");
+    return 1;
+  }
+  ROS_INFO_STREAM("mrobot_node: running the " << m->name() << " mission");
+  ros::spin();
+  return 0;
+}

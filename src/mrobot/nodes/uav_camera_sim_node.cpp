@@ -1,0 +1,20 @@
+// uav_camera_sim_node: simulated nadir camera of the UAV (renders the floating target).
+// Exits 1 with a ROS_ERROR naming the parameter on a bad configuration.
+#include <ros/ros.h>
+
+#include "mrobot/ros/uav_camera_sim.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "uav_camera_sim");
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  std::unique_ptr<mrobot::UavCameraSim> sim;
+  try {
+    sim = std::make_unique<mrobot::UavCameraSim>(nh, pnh);
+  } catch (const std::exception& e) {
+    ROS_ERROR_STREAM("uav_camera_sim_node: invalid configuration: " << e.what());
+    return 1;
+  }
+  ros::spin();
+  return 0;
+}

@@ -1,0 +1,277 @@
+#include "mrobot/ros/survey_mission_ros.h"
+
+#include <cmath>
+
+#include <cv_bridge/cv_bridge.h>
+#include <mrobot_msgs/MissionStatus.h>
+#include <mrobot_msgs/RangeMeasurement.h>
+#include <mrobot_msgs/TargetFootprint.h>
+#include <nav_msgs/Path.h>
+#include <std_msgs/Float64.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "mrobot/ros/conversions.h"
+#include "mrobot/ros/ros_param_source.h"
+#include "mrobot/ros/survey_markers.h"
+#include "mrobot/survey_config.h"
+
+namespace mrobot {
+
+SurveyMissionRos::SurveyMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  status_pub_ = nh_.advertise<mrobot_msgs::MissionStatus>("/mrobot/status", 10, true);
+  status_timer_ = nh_.createTimer(ros::Duration(1.0), &SurveyMissionRos::onStatusTimer, this);
+  try {
+    RosParamSource params(pnh_);
+    mission_ = std::make_unique<SurveyMission>(loadSurveyMissionConfig(params));
+    int seed = 1;
+    params.get("seed", &seed);
+    params.get("simulate_ranging", &simulate_ranging_);
+    params.get("range_sigma_m", &range_sigma_m_);
+    params.get("stale_timeout_s", &stale_timeout_s_);
+    params.get("start_delay_s", &start_delay_s_);
+    RangeSimulator::Config rc;
+    rc.sigma_m = range_sigma_m_;
+    rc.acoustic_range_m = mission_->config().cna.acoustic_range_m;
+    ranger_ = std::make_unique<RangeSimulator>(rc, static_cast<std::uint64_t>(seed));
+    FootprintExtractor::Config ec;
+    params.get("footprint.max_saturation", &ec.max_saturation);
+    params.get("footprint.min_value", &ec.min_value);
+    params.get("footprint.min_area_px", &ec.min_area_px);
+    extractor_ = FootprintExtractor(ec);
+  } catch (const std::exception& e) {
+    mission_.reset();
+    fault_ = e.what();
+    ROS_ERROR_STREAM("mrobot survey: invalid configuration, the mission will not start: " << fault_);
+    publishStatus(ros::Time::now());
+    return;
+  }
+
+  std::string image_topic = "/uav/camera/image_raw", info_topic = "/uav/camera/camera_info";
+  pnh_.param("image_topic", image_topic, image_topic);
+  pnh_.param("camera_info_topic", info_topic, info_topic);
+  image_sub_ = nh_.subscribe<sensor_msgs::Image>(image_topic, 2, [this](const sensor_msgs::ImageConstPtr& m) { image_ = m; });
+  info_sub_ = nh_.subscribe<sensor_msgs::CameraInfo>(info_topic, 2, [this](const sensor_msgs::CameraInfoConstPtr& m) {
+    try {
+      info_camera_ = fromCameraInfo(*m);
+    } catch (const std::invalid_argument& e) {
+      ROS_WARN_STREAM_THROTTLE(10.0, "mrobot survey: ignoring camera_info: " << e.what());
+    }
+  });
+
+  for (const std::string v : {"uav", "usv", "uuv"}) {
+    VehicleIo& io = io_[v];
+    io.name = v;
+    io.est_sub = nh_.subscribe<nav_msgs::Odometry>("/" + v + "/odom_estimate", 10, [this, v](const nav_msgs::OdometryConstPtr& m) {
+      Pose3 p;
+      if (!poseFromOdom(*m, &p)) {
+        ROS_WARN_STREAM_THROTTLE(5.0, "mrobot survey: non-finite /" << v << "/odom_estimate ignored");
+        return;
+      }
+      io_[v].est = p;
+      io_[v].est_stamp = m->header.stamp;
+      if (v == "uav") {
+        uav_history_.emplace_back(m->header.stamp, p);
+        while (uav_history_.size() > 100) uav_history_.pop_front();
+      }
+    });
+    io.truth_sub = nh_.subscribe<nav_msgs::Odometry>("/" + v + "/odom", 10, [this, v](const nav_msgs::OdometryConstPtr& m) {
+      Pose3 p;
+      if (poseFromOdom(*m, &p)) io_[v].truth = p;
+    });
+    io.reached_sub = nh_.subscribe<mrobot_msgs::Waypoint>("/" + v + "/waypoint_reached", 20,
+                                                          [this, v](const mrobot_msgs::WaypointConstPtr& m) {
+                                                            if (mission_) mission_->notifyWaypointReached(v, m->index);
+                                                          });
+    // A (re)started simulator subscribes again: send it the waypoint in progress.
+    io.wp_pub = nh_.advertise<mrobot_msgs::Waypoint>(
+        "/" + v + "/waypoint", 10, [this, v](const ros::SingleSubscriberPublisher&) {
+          if (mission_) mission_->requestResend(v);
+        });
+    plan_pubs_[v] = nh_.advertise<nav_msgs::Path>("/survey/plan/" + v, 1, true);
+  }
+  heading_pub_ = nh_.advertise<std_msgs::Float64>("/usv/cmd_heading", 10);
+  range_pub_ = nh_.advertise<mrobot_msgs::RangeMeasurement>("/uuv/range_fix", 10);
+  footprint_pub_ = nh_.advertise<mrobot_msgs::TargetFootprint>("/survey/footprint", 1, true);
+  marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("/survey/markers", 1);
+  photo_pub_ = nh_.advertise<sensor_msgs::Image>("/survey/photos", 10);
+
+  double period = 0.1;
+  pnh_.param("update_period_s", period, period);
+  if (!(period > 0.0)) period = 0.1;
+  timer_ = nh_.createTimer(ros::Duration(period), &SurveyMissionRos::onTimer, this);
+  marker_timer_ = nh_.createTimer(ros::Duration(1.0), &SurveyMissionRos::onMarkerTimer, this);
+  ROS_INFO_STREAM("mrobot survey: target reported at (" << mission_->config().reported_position.x() << ", "
+                  << mission_->config().reported_position.y() << "), USV mode "
+                  << toString(mission_->config().usv_mode) << ", initial survey altitude "
+                  << mission_->initialSurveyAltitude() << " m");
+}
+
+void SurveyMissionRos::onTimer(const ros::TimerEvent&) {
+  const ros::Time now = ros::Time::now();
+  if (now.isZero() || !mission_) return;
+  if (first_tick_.isZero()) first_tick_ = now;
+  if ((now - first_tick_).toSec() < start_delay_s_) return;  // e.g. let a test attach first
+  TeamObs obs;
+  VehicleObs* slots[3] = {&obs.uav, &obs.usv, &obs.uuv};
+  int k = 0;
+  for (const char* v : {"uav", "usv", "uuv"}) {
+    const VehicleIo& io = io_[v];
+    VehicleObs& o = *slots[k++];
+    o.valid = io.est.has_value() && (now - io.est_stamp).toSec() < stale_timeout_s_;
+    if (io.est) o.pose = *io.est;
+  }
+  MissionCommands cmd;
+  try {
+    cmd = mission_->step(now.toSec(), obs);
+  } catch (const std::exception& e) {
+    ROS_ERROR_STREAM_THROTTLE(5.0, "mrobot survey: mission step failed: " << e.what());
+    return;
+  }
+  execute(cmd, now);
+  if (cmd.status_changed || mission_->state() != last_state_) {
+    last_state_ = mission_->state();
+    publishStatus(now);
+  }
+  if (cmd.footprint_needed) tryFootprint(now);
+  doRanging(now);
+  if (mission_->state() != last_state_) {  // footprint accepted: every state is published
+    last_state_ = mission_->state();
+    publishStatus(now);
+  }
+}
+
+void SurveyMissionRos::execute(const MissionCommands& cmd, const ros::Time& now) {
+  if (cmd.usv_heading_rad) {  // before the waypoints: a waypoint always wins over a heading
+    std_msgs::Float64 h;
+    h.data = *cmd.usv_heading_rad;
+    heading_pub_.publish(h);
+  }
+  for (const auto& w : cmd.waypoints) {
+    const auto it = io_.find(w.vehicle);
+    if (it == io_.end()) continue;
+    it->second.wp_pub.publish(toMsg(w, now));
+    ROS_DEBUG_STREAM("mrobot survey: " << w.vehicle << " -> waypoint " << w.index);
+  }
+  for (const auto& p : cmd.photos) {
+    if (image_ && std::abs((image_->header.stamp - now).toSec()) < 2.0) {
+      photo_pub_.publish(image_);
+      ROS_INFO_STREAM("mrobot survey: photo at UAV waypoint " << p.index);
+    } else {
+      ROS_WARN_STREAM("mrobot survey: no recent camera image for photo waypoint " << p.index);
+    }
+  }
+  // New plans (footprint accepted, rendezvous) -> publish paths once per state change.
+  const unsigned sig = static_cast<unsigned>(mission_->state());
+  if (sig != plans_published_) {
+    plans_published_ = sig;
+    publishPlans(now);
+  }
+}
+
+std::optional<Pose3> SurveyMissionRos::uavPoseAt(const ros::Time& stamp) const {
+  std::optional<Pose3> best;
+  double best_dt = 0.5;  // [s] accept poses within this of the image stamp
+  for (const auto& [t, p] : uav_history_) {
+    const double dt = std::abs((t - stamp).toSec());
+    if (dt <= best_dt) {
+      best_dt = dt;
+      best = p;
+    }
+  }
+  return best;
+}
+
+void SurveyMissionRos::tryFootprint(const ros::Time& now) {
+  if (!image_ || image_->header.stamp <= image_used_) return;
+  image_used_ = image_->header.stamp;
+  const auto pose = uavPoseAt(image_->header.stamp);
+  if (!pose) {
+    ROS_WARN_STREAM_THROTTLE(5.0, "mrobot survey: no UAV pose near the image stamp; waiting");
+    return;
+  }
+  try {
+    const cv_bridge::CvImageConstPtr cv = cv_bridge::toCvCopy(image_, "bgr8");
+    const CameraModel cam = info_camera_ ? *info_camera_ : mission_->config().camera;
+    const Footprint fp = extractor_.extract(cv->image, cam, *pose, mission_->config().reported_height_m);
+    std::string err;
+    if (mission_->submitFootprint(fp, &err)) {
+      footprint_pub_.publish(toMsg(fp, mission_->config().reported_height_m, mission_->config().reported_draft_m, now));
+      ROS_INFO_STREAM("mrobot survey: " << mission_->message());
+    } else {
+      ROS_ERROR_STREAM_THROTTLE(5.0, "mrobot survey: footprint rejected: " << err);
+    }
+  } catch (const std::exception& e) {
+    ROS_WARN_STREAM_THROTTLE(5.0, "mrobot survey: footprint extraction failed: " << e.what());
+  }
+}
+
+void SurveyMissionRos::doRanging(const ros::Time& now) {
+  if (!simulate_ranging_ || !mission_->rangingActive() || now < next_range_) return;
+  next_range_ = now + ros::Duration(mission_->config().range_period_s);
+  const auto& usv = io_["usv"].truth;
+  const auto& uuv = io_["uuv"].truth;
+  if (!usv || !uuv) return;
+  const auto r = ranger_->measure(usv->position, uuv->position);
+  mission_->notifyRangeFix(r.has_value());
+  if (!r) return;
+  mrobot_msgs::RangeMeasurement m;
+  m.header.stamp = now;
+  m.header.frame_id = "map";
+  m.source = "usv";
+  m.receiver = "uuv";
+  m.ping_time = now;
+  m.reply_time = now;
+  m.source_position.x = usv->position.x();
+  m.source_position.y = usv->position.y();
+  m.source_position.z = usv->position.z();
+  m.detected = true;
+  m.false_alarm = false;
+  m.range_m = *r;
+  m.sigma_m = range_sigma_m_;
+  range_pub_.publish(m);
+}
+
+void SurveyMissionRos::publishStatus(const ros::Time& now) {
+  mrobot_msgs::MissionStatus s;
+  s.header.stamp = now;
+  s.header.frame_id = "map";
+  s.mission = "survey";
+  if (!mission_) {
+    s.state = "FAULT";
+    s.message = "invalid configuration: " + fault_;
+    status_pub_.publish(s);
+    return;
+  }
+  s.state = toString(mission_->state());
+  s.progress = static_cast<float>(mission_->progress());
+  s.waypoint_index = mission_->acquiredCount();
+  s.waypoint_count = mission_->totalCount();
+  s.replans = mission_->footprintRejections();
+  const auto& est = io_["uuv"].est;
+  const auto& tru = io_["uuv"].truth;
+  s.error_m = (est && tru) ? (est->position.head<2>() - tru->position.head<2>()).norm() : 0.0;
+  s.message = mission_->message();
+  status_pub_.publish(s);
+}
+
+void SurveyMissionRos::onStatusTimer(const ros::TimerEvent&) { publishStatus(ros::Time::now()); }
+
+void SurveyMissionRos::publishPlans(const ros::Time& now) {
+  for (const char* v : {"uav", "usv", "uuv"}) {
+    const WaypointList& sp = mission_->surveyPlan(v);
+    plan_pubs_[v].publish(toPath(sp.empty() ? mission_->plan(v) : sp, now));
+  }
+}
+
+void SurveyMissionRos::onMarkerTimer(const ros::TimerEvent&) {
+  if (!mission_ || marker_pub_.getNumSubscribers() == 0) return;
+  MarkerInputs in;
+  in.uav = io_["uav"].truth ? io_["uav"].truth : io_["uav"].est;
+  in.usv = io_["usv"].truth ? io_["usv"].truth : io_["usv"].est;
+  in.uuv = io_["uuv"].truth ? io_["uuv"].truth : io_["uuv"].est;
+  in.target_height_m = mission_->config().reported_height_m;
+  in.target_draft_m = mission_->config().reported_draft_m;
+  marker_pub_.publish(makeSurveyMarkers(*mission_, in, ros::Time::now()));
+}
+
+}  // namespace mrobot

@@ -1,0 +1,56 @@
+#include "mrobot/ros/uav_camera_sim.h"
+
+#include <stdexcept>
+
+#include <cv_bridge/cv_bridge.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/image_encodings.h>
+
+#include "mrobot/ros/conversions.h"
+#include "mrobot/ros/ros_param_source.h"
+#include "mrobot/survey_config.h"
+
+namespace mrobot {
+
+UavCameraSim::UavCameraSim(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
+  RosParamSource p(pnh);
+  camera_ = loadCameraModel(p);
+  target_ = loadTargetModel(p);
+  int seed = 7;
+  double rate_hz = 2.0, noise = render_.noise_sigma;
+  p.get("seed", &seed);
+  p.get("rate_hz", &rate_hz);
+  p.get("noise_sigma", &noise);
+  p.get("frame_id", &frame_id_);
+  if (!(rate_hz > 0.0)) throw std::invalid_argument("parameter " + pnh.resolveName("rate_hz") + " must be > 0");
+  if (!(noise >= 0.0)) throw std::invalid_argument("parameter " + pnh.resolveName("noise_sigma") + " must be >= 0");
+  render_.noise_sigma = noise;
+  rng_.seed(static_cast<std::uint64_t>(seed));
+  odom_sub_ = nh_.subscribe<nav_msgs::Odometry>("/uav/odom", 10, [this](const nav_msgs::OdometryConstPtr& m) {
+    Pose3 pose;
+    if (poseFromOdom(*m, &pose)) pose_ = std::make_pair(m->header.stamp, pose);
+  });
+  image_pub_ = nh_.advertise<sensor_msgs::Image>("/uav/camera/image_raw", 2);
+  info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("/uav/camera/camera_info", 2);
+  timer_ = nh_.createTimer(ros::Duration(1.0 / rate_hz), &UavCameraSim::onTimer, this);
+  ROS_INFO_STREAM("uav_camera_sim: " << camera_.width_px << "x" << camera_.height_px << " px, target '" << target_.name
+                                     << "' " << target_.length_m << " x " << target_.width_m << " m at ("
+                                     << target_.pose.position.x() << ", " << target_.pose.position.y() << ")");
+}
+
+void UavCameraSim::onTimer(const ros::TimerEvent&) {
+  if (!pose_ || pose_->first <= last_stamp_) return;
+  if (image_pub_.getNumSubscribers() == 0 && info_pub_.getNumSubscribers() == 0) return;
+  last_stamp_ = pose_->first;
+  if (pose_->second.position.z() <= target_.height_m + 0.05) return;  // camera at or below the deck
+  cv_bridge::CvImage img;
+  img.header.stamp = pose_->first;
+  img.header.frame_id = frame_id_;
+  img.encoding = sensor_msgs::image_encodings::BGR8;
+  img.image = renderNadirImage(camera_, pose_->second, target_, rng_, render_);
+  image_pub_.publish(img.toImageMsg());
+  info_pub_.publish(toCameraInfo(camera_, pose_->first, frame_id_));
+}
+
+}  // namespace mrobot

@@ -1,0 +1,185 @@
+#include "mrobot/survey_batch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <vehicle_sims/world.h>
+
+#include "mrobot/footprint_extractor.h"
+#include "mrobot/range_simulator.h"
+
+namespace mrobot {
+
+namespace {
+
+vehicle_sims::Waypoint toSim(const Waypoint& w) {
+  vehicle_sims::Waypoint s;
+  s.x = w.position.x();
+  s.y = w.position.y();
+  s.z = w.position.z();
+  s.acceptance_radius_m = w.acceptance_radius_m;
+  s.speed_mps = w.speed_mps;
+  s.index = w.index;
+  s.photo = w.photo;
+  return s;
+}
+
+VehicleObs obsOf(const vehicle_sims::Vehicle& v) {
+  VehicleObs o;
+  const auto p = v.estimatedPose();
+  o.valid = true;
+  o.pose.position = Vec3(p.x, p.y, p.z);
+  o.pose.yaw_rad = p.yaw;
+  return o;
+}
+
+Vec3 truthOf(const vehicle_sims::Vehicle& v) {
+  const auto p = v.truePose();
+  return Vec3(p.x, p.y, p.z);
+}
+
+vehicle_sims::VehicleConfig makeCfg(const std::string& name, vehicle_sims::VehicleType type, const BatchVehicle& b,
+                                    std::uint64_t seed) {
+  vehicle_sims::VehicleConfig c;
+  c.name = name;
+  c.type = type;
+  c.initial_pose.x = b.start.x();
+  c.initial_pose.y = b.start.y();
+  c.initial_pose.z = b.start.z();
+  c.initial_pose.yaw = b.yaw_rad;
+  c.seed = seed;
+  switch (type) {
+    case vehicle_sims::VehicleType::Uav:
+      c.uav.cruise_speed_mps = b.cruise_speed_mps;
+      c.uav.max_speed_mps = std::max(c.uav.max_speed_mps, b.cruise_speed_mps);
+      break;
+    case vehicle_sims::VehicleType::Usv:
+      c.usv.cruise_speed_mps = b.cruise_speed_mps;
+      c.usv.max_speed_mps = std::max(c.usv.max_speed_mps, b.cruise_speed_mps);
+      c.usv.max_turn_rate_rad_s = b.max_turn_rate_rad_s;
+      break;
+    case vehicle_sims::VehicleType::Uuv:
+      c.uuv.cruise_speed_mps = b.cruise_speed_mps;
+      c.uuv.max_speed_mps = std::max(c.uuv.max_speed_mps, b.cruise_speed_mps);
+      c.uuv.max_turn_rate_rad_s = b.max_turn_rate_rad_s;
+      c.uuv.dead_reckoning.drift_fraction = b.drift_fraction;
+      c.uuv.dead_reckoning.direction_walk_rad_per_sqrt_m = b.direction_walk;
+      break;
+    default:
+      break;
+  }
+  return c;
+}
+
+}  // namespace
+
+BatchResult runSurveyBatch(const BatchConfig& cfg) {
+  if (!(cfg.dt_s > 0.0)) throw std::invalid_argument("batch.dt_s must be > 0");
+  if (!(cfg.camera_period_s > 0.0)) throw std::invalid_argument("batch.camera_period_s must be > 0");
+  cfg.target.validate();
+  SurveyMission mission(cfg.mission);
+  std::mt19937_64 seeder(cfg.seed);
+  vehicle_sims::World world;
+  auto& uav = world.add(makeCfg("uav", vehicle_sims::VehicleType::Uav, cfg.uav, seeder()));
+  auto& usv = world.as<vehicle_sims::Usv>(world.add(makeCfg("usv", vehicle_sims::VehicleType::Usv, cfg.usv, seeder())).name());
+  auto& uuv = world.as<vehicle_sims::Uuv>(world.add(makeCfg("uuv", vehicle_sims::VehicleType::Uuv, cfg.uuv, seeder())).name());
+  std::map<std::string, vehicle_sims::Vehicle*> by_name{{"uav", &uav}, {"usv", &usv}, {"uuv", &uuv}};
+
+  std::mt19937_64 render_rng(seeder());
+  RangeSimulator::Config rc;
+  rc.sigma_m = cfg.range_sigma_m;
+  rc.acoustic_range_m = cfg.acoustic_range_m;
+  RangeSimulator ranger(rc, seeder());
+  FootprintExtractor extractor;
+  const Footprint truth_fp = cfg.target.footprint();
+
+  BatchResult res;
+  res.usv_min_standoff_m = 1e18;
+  double next_cam = 0.0, next_range = 0.0, next_sample = 0.0;
+  double err2_sum = 0.0;
+  long err_n = 0;
+  double t = 0.0;
+  const long max_steps = static_cast<long>(std::ceil(cfg.max_time_s / cfg.dt_s));
+  for (long k = 0; k <= max_steps; ++k) {
+    t = k * cfg.dt_s;
+    TeamObs obs{obsOf(uav), obsOf(usv), obsOf(uuv)};
+    MissionCommands cmd = mission.step(t, obs);
+    if (cmd.usv_heading_rad) {
+      usv.setHeadingCommand(*cmd.usv_heading_rad, cfg.usv.cruise_speed_mps);
+      const auto& opts = mission.lastCnaOptions();
+      if (cfg.mission.usv_mode == UsvMode::kAdaptive && !opts.empty()) {
+        res.cna_deltas.push_back(CnaPlanner::choose(opts).delta_rad);
+        if (std::any_of(opts.begin(), opts.end(), [](const HeadingOption& o) { return !o.feasible || o.fired.any(); }))
+          ++res.cna_steps_constrained;
+      }
+    }
+    for (const auto& w : cmd.waypoints) by_name.at(w.vehicle)->setWaypoints({toSim(w)});  // after the heading
+    if (cmd.footprint_needed && t + 1e-9 >= next_cam) {
+      next_cam = t + cfg.camera_period_s;
+      const auto p = uav.truePose();
+      Pose3 cam;
+      cam.position = Vec3(p.x, p.y, p.z);
+      cam.yaw_rad = p.yaw;
+      const cv::Mat img = renderNadirImage(cfg.mission.camera, cam, cfg.target, render_rng, cfg.render);
+      try {
+        const Footprint fp = extractor.extract(img, cfg.mission.camera, cam, cfg.mission.reported_height_m);
+        std::string err;
+        if (mission.submitFootprint(fp, &err)) {
+          double e = 0.0;
+          const auto a = fp.corners();
+          for (const auto& c : a) {
+            double best = 1e18;
+            for (const auto& q : truth_fp.corners()) best = std::min(best, (c - q).norm());
+            e = std::max(e, best);
+          }
+          res.footprint_error_m = e;
+        }
+      } catch (const std::exception&) {
+        // target not (fully) in view or degenerate: try the next image
+      }
+    }
+    if (mission.rangingActive() && t + 1e-9 >= next_range) {
+      next_range = t + cfg.mission.range_period_s;
+      const auto r = ranger.measure(truthOf(usv), truthOf(uuv));
+      if (r) {
+        uuv.applyRangeFix3d(truthOf(usv), *r, cfg.range_sigma_m);
+        ++res.range_fixes;
+      }
+      mission.notifyRangeFix(r.has_value());
+    }
+    // Metrics on the truth.
+    const Vec3 pu = truthOf(usv);
+    if (mission.state() != SurveyState::kWaitForTeam) {
+      res.usv_min_standoff_m = std::min(res.usv_min_standoff_m, truth_fp.distanceTo(pu.head<2>()));
+      res.usv_max_ship_m = std::max(res.usv_max_ship_m, (pu.head<2>() - cfg.mission.cna.command_ship).norm());
+    }
+    if (mission.state() == SurveyState::kSurvey && std::isnan(mission.tUuvDone())) {
+      const auto e = uuv.estimatedPose();
+      const auto tr = uuv.truePose();
+      const double d = std::hypot(e.x - tr.x, e.y - tr.y);
+      err2_sum += d * d;
+      ++err_n;
+      res.uuv_err_max_m = std::max(res.uuv_err_max_m, d);
+      res.uuv_err_final_m = d;
+    }
+    if (t + 1e-9 >= next_sample) {
+      res.usv_track.push_back(pu);
+      next_sample = t + 1.0;
+    }
+    if (mission.state() == SurveyState::kComplete) break;
+    world.step(cfg.dt_s);
+  }
+  res.complete = mission.state() == SurveyState::kComplete;
+  res.final_state = toString(mission.state());
+  res.message = mission.message();
+  res.t_complete_s = res.complete ? mission.tComplete() - mission.tStart() : t;
+  res.uav_survey_s = mission.tUavDone() - mission.tFootprint();
+  res.uuv_survey_s = mission.tUuvDone() - mission.tFootprint();
+  res.uuv_err_rms_m = err_n > 0 ? std::sqrt(err2_sum / err_n) : 0.0;
+  res.footprint_rejections = mission.footprintRejections();
+  res.acquired = mission.acquired();
+  return res;
+}
+
+}  // namespace mrobot

@@ -1,0 +1,36 @@
+#!/usr/bin/env python3
+"""Config validation of mrobot_node (see survey_config_validation.test)."""
+import subprocess
+import threading
+import unittest
+
+import rospy
+import rostest
+from mrobot_msgs.msg import MissionStatus
+from mrobot_msgs.msg import Waypoint
+
+
+class SurveyConfigTest(unittest.TestCase):
+    def test_bad_swath_reports_fault_and_sends_nothing(self):
+        got = threading.Event()
+        status = []
+        waypoints = []
+        rospy.Subscriber("/mrobot/status", MissionStatus, lambda m: (status.append(m), got.set()))
+        for v in ("uav", "usv", "uuv"):
+            rospy.Subscriber("/%s/waypoint" % v, Waypoint, waypoints.append)
+        self.assertTrue(got.wait(30.0), "no /mrobot/status")
+        rospy.sleep(2.0)
+        self.assertEqual(status[-1].state, "FAULT")
+        self.assertIn("swath_width_m", status[-1].message)
+        self.assertEqual(waypoints, [])
+
+    def test_unknown_mission_exits_1(self):
+        proc = subprocess.run(["rosrun", "mrobot", "mrobot_node", "__name:=bogus_mission", "_mission:=iceberg"],
+                              capture_output=True, text=True, timeout=30)
+        self.assertEqual(proc.returncode, 1)
+        self.assertIn("iceberg", proc.stdout + proc.stderr)
+
+
+if __name__ == "__main__":
+    rospy.init_node("survey_config_check")
+    rostest.rosrun("mrobot", "survey_config_check", SurveyConfigTest)

@@ -1,0 +1,177 @@
+// Footprint geometry, environment checks and OpenCV footprint extraction from synthetic
+// nadir images (issue #5: within 5 cm on the barge).
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "mrobot/camera_model.h"
+#include "mrobot/footprint.h"
+#include "mrobot/footprint_extractor.h"
+#include "mrobot/target.h"
+#include "mrobot/target_renderer.h"
+
+using namespace mrobot;
+
+namespace {
+/** Largest distance from a corner of `a` to the nearest corner of `b` [m]. */
+double cornerError(const Footprint& a, const Footprint& b) {
+  double e = 0.0;
+  for (const auto& c : a.corners()) {
+    double best = 1e18;
+    for (const auto& q : b.corners()) best = std::min(best, (c - q).norm());
+    e = std::max(e, best);
+  }
+  return e;
+}
+}  // namespace
+
+TEST(Footprint, FromCornersGivesPoseAndSize) {
+  const Footprint f = Footprint::fromCorners(Vec2(0, 0), Vec2(2.4, 0), Vec2(2.4, 1.4));
+  EXPECT_NEAR(f.length(), 2.4, 1e-12);
+  EXPECT_NEAR(f.width(), 1.4, 1e-12);
+  EXPECT_NEAR(f.centre().x(), 1.2, 1e-12);
+  EXPECT_NEAR(f.centre().y(), 0.7, 1e-12);
+  EXPECT_NEAR(f.yaw(), 0.0, 1e-12);
+  EXPECT_TRUE(f.contains(Vec2(1.0, 1.0)));
+  EXPECT_NEAR(f.distanceTo(Vec2(3.4, 0.7)), 1.0, 1e-12);
+  EXPECT_NEAR(f.distanceTo(Vec2(2.4 + 3.0, 1.4 + 4.0)), 5.0, 1e-12);
+}
+
+TEST(Footprint, RoundTripThroughCorners) {
+  const Footprint f = Footprint::fromPose(Vec2(1.0, -2.0), 0.7, 3.0, 1.0);
+  const auto c = f.threeCorners();
+  const Footprint g = Footprint::fromCorners(c[0], c[1], c[2]);
+  EXPECT_LT(cornerError(f, g), 1e-9);
+}
+
+TEST(Footprint, DegenerateCornersRejected) {
+  // Collinear points: the issue's degenerate footprint.
+  try {
+    Footprint::fromCorners(Vec2(0, 0), Vec2(1, 1), Vec2(2, 2));
+    FAIL() << "collinear corners accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("collinear"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(Footprint::fromCorners(Vec2(0, 0), Vec2(0, 0), Vec2(1, 0)), std::invalid_argument);
+  EXPECT_THROW(Footprint::fromCorners(Vec2(0, 0), Vec2(2, 0), Vec2(3, 1)), std::invalid_argument);  // 45 deg skew
+  EXPECT_THROW(Footprint::fromCorners(Vec2(0, 0), Vec2(NAN, 0), Vec2(1, 1)), std::invalid_argument);
+  EXPECT_THROW(Footprint::fromPose(Vec2(0, 0), 0.0, -1.0, 1.0), std::invalid_argument);
+}
+
+TEST(Environment, TargetLargerThanTankRejected) {
+  Environment tank;  // Aquatron: 7.5 m radius, 1 m wall margin
+  const Footprint big = Footprint::fromPose(Vec2(0, 0), 0.0, 14.0, 3.0);
+  try {
+    tank.checkTargetFits(big, 0.5);
+    FAIL() << "a 14 m target fits a 15 m tank with 1 m margin?";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("larger than"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(tank.checkTargetFits(Footprint::fromPose(Vec2(0, 0), 0.0, 2.4, 1.4), 0.2));
+  EXPECT_THROW(tank.checkTargetFits(Footprint::fromPose(Vec2(0, 0), 0.0, 2.4, 1.4), 5.0), std::invalid_argument);
+  Environment sea;
+  sea.bounded = false;
+  sea.water_depth_m = 30.0;
+  EXPECT_NO_THROW(sea.checkTargetFits(big, 0.5));
+}
+
+TEST(CameraModel, ProjectUnprojectRoundTrip) {
+  const CameraModel cam = CameraModel::fromFov(640, 480, 1.6);
+  Pose3 pose;
+  pose.position = Vec3(1.0, 2.0, 5.0);
+  pose.yaw_rad = 0.8;
+  for (const Vec3& p : {Vec3(1.5, 2.5, 0.2), Vec3(0.0, 1.0, 0.0), Vec3(3.0, 2.0, 0.2)}) {
+    Eigen::Vector2d uv;
+    ASSERT_TRUE(cam.project(pose, p, &uv));
+    const Vec3 q = cam.unproject(pose, uv, p.z());
+    EXPECT_LT((q - p).norm(), 1e-9);
+  }
+  // Forward (body +x) appears towards the top of the image.
+  Pose3 p0;
+  p0.position = Vec3(0, 0, 5);
+  Eigen::Vector2d uv;
+  ASSERT_TRUE(cam.project(p0, Vec3(1, 0, 0), &uv));
+  EXPECT_LT(uv.y(), cam.cy);
+  EXPECT_NEAR(uv.x(), cam.cx, 1e-9);
+  EXPECT_FALSE(cam.project(p0, Vec3(0, 0, 6), &uv));
+}
+
+class Extraction : public ::testing::TestWithParam<std::tuple<double, double, double, double>> {};
+
+TEST_P(Extraction, BargeFootprintWithin5cm) {
+  const auto [tx, ty, tyaw, uav_yaw] = GetParam();
+  const CameraModel cam = CameraModel::fromFov(640, 480, 1.6);
+  TargetModel barge;  // 2.4 x 1.4, freeboard 0.2, draft 0.2
+  barge.pose.position = Vec2(tx, ty);
+  barge.pose.yaw_rad = tyaw;
+  Pose3 uav;  // over the *reported* position (origin), not the true one
+  uav.position = Vec3(0.0, 0.0, 3.3);
+  uav.yaw_rad = uav_yaw;
+  std::mt19937_64 rng(42);
+  const cv::Mat img = renderNadirImage(cam, uav, barge, rng);
+  const Footprint fp = FootprintExtractor().extract(img, cam, uav, barge.height_m);
+  EXPECT_LT(cornerError(fp, barge.footprint()), 0.05);
+  EXPECT_NEAR(fp.length(), 2.4, 0.05);
+  EXPECT_NEAR(fp.width(), 1.4, 0.05);
+  EXPECT_GE(fp.length(), fp.width());
+}
+
+INSTANTIATE_TEST_SUITE_P(Poses, Extraction,
+                         ::testing::Values(std::make_tuple(0.0, 0.0, 0.0, 0.0), std::make_tuple(0.3, 0.2, 0.35, 0.0),
+                                           std::make_tuple(-0.4, 0.3, 1.2, 2.0),
+                                           std::make_tuple(0.2, -0.5, -0.8, -1.0),
+                                           std::make_tuple(0.5, 0.4, 1.5708, 0.5)));
+
+TEST(ExtractionMore, CatamaranPartsGiveOverallFootprint) {
+  const CameraModel cam = CameraModel::fromFov(640, 480, 1.6);
+  TargetModel cat;
+  cat.length_m = 1.8;
+  cat.width_m = 1.2;
+  cat.height_m = 0.45;
+  cat.pose.position = Vec2(0.1, 0.2);
+  cat.pose.yaw_rad = -0.6;
+  HullPart p1, p2, frame;
+  p1.centre = Vec2(0.0, 0.45);
+  p1.length_m = 1.8;
+  p1.width_m = 0.3;
+  p1.z_min_m = -0.2;
+  p1.z_max_m = 0.15;
+  p2 = p1;
+  p2.centre = Vec2(0.0, -0.45);
+  frame.length_m = 0.9;
+  frame.width_m = 1.2;
+  frame.z_min_m = 0.3;
+  frame.z_max_m = 0.45;
+  cat.parts = {p1, p2, frame};
+  Pose3 uav;
+  uav.position = Vec3(0.0, 0.0, 3.5);
+  std::mt19937_64 rng(3);
+  const cv::Mat img = renderNadirImage(cam, uav, cat, rng);
+  // Mapped onto the 0.45 m top plane, the lower pontoon tops (0.15 m) appear slightly
+  // smaller: allow 10 cm.
+  const Footprint fp = FootprintExtractor().extract(img, cam, uav, cat.height_m);
+  EXPECT_LT(cornerError(fp, cat.footprint()), 0.10);
+}
+
+TEST(ExtractionMore, NoTargetOrCutOffTargetRejected) {
+  const CameraModel cam = CameraModel::fromFov(640, 480, 1.6);
+  TargetModel barge;
+  std::mt19937_64 rng(1);
+  Pose3 uav;
+  uav.position = Vec3(20.0, 0.0, 3.3);  // looking at water only
+  EXPECT_THROW(FootprintExtractor().extract(renderNadirImage(cam, uav, barge, rng), cam, uav, 0.2), std::runtime_error);
+  uav.position = Vec3(1.8, 0.0, 2.0);  // barge cut by the image border
+  EXPECT_THROW(FootprintExtractor().extract(renderNadirImage(cam, uav, barge, rng), cam, uav, 0.2), std::runtime_error);
+  cv::Mat gray(480, 640, CV_8UC1, cv::Scalar(0));
+  EXPECT_THROW(FootprintExtractor().extract(gray, cam, uav, 0.2), std::invalid_argument);
+}
+
+TEST(Renderer, SameSeedSameImage) {
+  const CameraModel cam = CameraModel::fromFov(320, 240, 1.6);
+  TargetModel barge;
+  Pose3 uav;
+  uav.position = Vec3(0.0, 0.0, 3.0);
+  std::mt19937_64 a(9), b(9);
+  const cv::Mat ia = renderNadirImage(cam, uav, barge, a), ib = renderNadirImage(cam, uav, barge, b);
+  EXPECT_EQ(cv::norm(ia, ib, cv::NORM_INF), 0.0);
+}

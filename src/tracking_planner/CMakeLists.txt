@@ -1,0 +1,122 @@
+cmake_minimum_required(VERSION 3.10)
+project(tracking_planner)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS roscpp mrobot_msgs nav_msgs geometry_msgs std_msgs search_planner)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(benchmark QUIET)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES tracking_planner_core
+  CATKIN_DEPENDS roscpp mrobot_msgs nav_msgs geometry_msgs std_msgs search_planner
+  DEPENDS EIGEN3
+)
+
+set(TP_WARN -Wall -Wextra -Wpedantic -Werror)
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+
+# Repository config directory (config/tracking/*.yaml), resolved through the symlinked
+# development workspaces so the batch runner finds the shipped trials by default.
+get_filename_component(TP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+get_filename_component(TP_CONFIG_DIR "${TP_PKG_REAL}/../../config/tracking" ABSOLUTE)
+
+# ---------------------------------------------------------------------------
+# ROS-free core library (no roscpp). The collaborative planner of issue #7 appends its
+# sources to TP_CORE_SOURCES in the marked section below.
+set(TP_CORE_SOURCES
+  src/acoustics.cpp
+  src/detection_model.cpp
+  src/trilateration.cpp
+  src/particle_filter.cpp
+  src/world.cpp
+  src/acoustic_channel.cpp
+  src/target_tracker.cpp
+  src/pcrlb.cpp
+  src/trial_config.cpp
+  src/policy_factory.cpp
+  src/tracking_mission.cpp
+)
+
+# --- planner (issue 7 helper) ---
+# Look-ahead payout maps, goal selection, Algorithm 3 Q-learning, TrackingPlanner facade
+# (docs/fidelity/tracking_planner_collab.md). This section runs before add_library, so the
+# sources are appended to the core list; the test/bench targets may name
+# tracking_planner_core before it is defined (CMake resolves link targets at generate time).
+list(APPEND TP_CORE_SOURCES
+  src/lookahead.cpp
+  src/goal_selection.cpp
+  src/multi_qlearning.cpp
+  src/tracking_planner.cpp
+  src/multi_qlearning_policy.cpp
+)
+if(CATKIN_ENABLE_TESTING)
+  foreach(t lookahead_test goal_selection_test multi_qlearning_test tracking_planner_test multi_qlearning_policy_test)
+    catkin_add_gtest(${t} test/${t}.cpp)
+    target_compile_options(${t} PRIVATE ${TP_WARN})
+    target_link_libraries(${t} tracking_planner_core gtest_main)
+  endforeach()
+  # tracking_planner_test also checks the planner with the real sonar equation and Eq. 4.24 payout.
+  target_compile_definitions(tracking_planner_test PRIVATE TRACKING_PLANNER_TEST_REAL_MODELS)
+endif()
+if(benchmark_FOUND)
+  add_executable(tracking_planner_bench bench/tracking_planner_bench.cpp)
+  target_compile_options(tracking_planner_bench PRIVATE ${TP_WARN})
+  target_link_libraries(tracking_planner_bench tracking_planner_core benchmark::benchmark)
+endif()
+# --- end planner (issue 7 helper) ---
+
+add_library(tracking_planner_core ${TP_CORE_SOURCES})
+target_compile_options(tracking_planner_core PRIVATE ${TP_WARN})
+target_compile_definitions(tracking_planner_core PRIVATE TP_CONFIG_DIR="${TP_CONFIG_DIR}")
+# search_planner_core (ROC / information measure) is ROS-free; only its library is linked.
+target_link_libraries(tracking_planner_core ${search_planner_LIBRARIES} yaml-cpp)
+add_dependencies(tracking_planner_core ${catkin_EXPORTED_TARGETS})
+
+# Batch runner (no ROS master): rosrun tracking_planner tracking_trials --help
+add_executable(tracking_trials tools/tracking_trials.cpp)
+target_compile_options(tracking_trials PRIVATE ${TP_WARN})
+target_link_libraries(tracking_trials tracking_planner_core)
+
+# ROS glue: the simulated acoustic channel node.
+add_executable(acoustic_channel_node nodes/acoustic_channel_node.cpp src/ros/acoustic_channel_node.cpp)
+target_compile_options(acoustic_channel_node PRIVATE ${TP_WARN})
+target_link_libraries(acoustic_channel_node tracking_planner_core ${catkin_LIBRARIES})
+add_dependencies(acoustic_channel_node ${catkin_EXPORTED_TARGETS})
+
+# Benchmarks (separate commands printing figures, never tests)
+if(benchmark_FOUND)
+  add_executable(bench_tracking bench/bench_tracking.cpp)
+  target_compile_options(bench_tracking PRIVATE ${TP_WARN})
+  target_link_libraries(bench_tracking tracking_planner_core benchmark::benchmark)
+  install(TARGETS bench_tracking RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
+catkin_install_python(PROGRAMS scripts/plot_tracking.py scripts/make_tracking_results.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(TARGETS tracking_planner_core tracking_trials acoustic_channel_node
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  foreach(t test_acoustics test_trilateration test_particle_filter test_mission)
+    catkin_add_gtest(${t} test/${t}.cpp)
+    target_compile_options(${t} PRIVATE ${TP_WARN})
+    target_link_libraries(${t} tracking_planner_core gtest_main)
+  endforeach()
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_acoustic_channel_node test/acoustic_channel_node.test test/test_acoustic_channel_node.cpp)
+  target_compile_options(test_acoustic_channel_node PRIVATE ${TP_WARN})
+  target_link_libraries(test_acoustic_channel_node ${catkin_LIBRARIES})
+  add_dependencies(test_acoustic_channel_node acoustic_channel_node ${catkin_EXPORTED_TARGETS})
+endif()

@@ -1,0 +1,59 @@
+#pragma once
+/**
+ * @file detection_model.h
+ * @brief From an active-sonar SNR to the detector's operating point (P_D, P_F).
+ *
+ * Thesis Sec. 5.2.1: "The detection outcome is determined by applying the probabilities P_D
+ * and P_F from the optimization process of Eq. 4.30", i.e. the information-optimal point of
+ * the ROC (Eq. 4.4) of the chapter-4 search channel, evaluated at the linear SNR of the ping.
+ * The ROC/information measure itself lives in search_planner; this header is the small
+ * interface tracking_planner consumes, so the sonar simulation does not depend on how the
+ * operating point is computed.
+ */
+
+#include <memory>
+#include <vector>
+
+namespace tracking_planner {
+
+/** Detector operating point. */
+struct OperatingPoint {
+  double p_d = 0.0;  ///< probability of detection [0, 1]
+  double p_f = 0.0;  ///< probability of false alarm [0, 1]
+};
+
+/** SNR [dB] -> operating point. Implementations must be deterministic and thread-compatible. */
+class DetectionModel {
+ public:
+  virtual ~DetectionModel() = default;
+  /** Operating point for a received SNR `snr_db` [dB] (converted to linear for the ROC). */
+  virtual OperatingPoint operatingPoint(double snr_db) const = 0;
+};
+
+/**
+ * Wraps another model in a lookup table over [min_db, max_db] with step `step_db`
+ * (linear interpolation; clamped outside), because the information-optimal operating point
+ * is a 1-D optimisation per call and the channel/planner evaluate it many times.
+ */
+class TabulatedDetectionModel : public DetectionModel {
+ public:
+  /** @throws std::invalid_argument if min_db >= max_db, step_db <= 0 or inner is null. */
+  TabulatedDetectionModel(std::shared_ptr<const DetectionModel> inner, double min_db = -40.0,
+                          double max_db = 80.0, double step_db = 0.1);
+  OperatingPoint operatingPoint(double snr_db) const override;
+
+ private:
+  double min_db_, max_db_, step_db_;
+  std::vector<OperatingPoint> table_;
+};
+
+/**
+ * The project's default model: search_planner's information-optimal ROC operating point
+ * (chi-squared ROC with `dof` degrees of freedom, prior probability `prior` that a target is
+ * present), tabulated. See detection_model.cpp for the binding.
+ * @throws std::invalid_argument for dof <= 0 or a prior outside (0, 1).
+ */
+std::shared_ptr<const DetectionModel> makeInformationOptimalDetectionModel(int dof = 4,
+                                                                           double prior = 0.5);
+
+}  // namespace tracking_planner

@@ -1,0 +1,143 @@
+#pragma once
+/**
+ * @file particle_filter.h
+ * @brief Planar target particle filter (thesis Sec. 5.1.1): motion model of Eqs. 5.1-5.2 with
+ *        running-average speed and heading, weighted-mean estimate, systematic resampling.
+ *
+ * Time is double seconds; positions [m] in the `map` ENU plane; headings [rad] ENU
+ * (0 = +x, counter-clockwise positive).
+ */
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <deque>
+#include <random>
+#include <vector>
+
+namespace tracking_planner {
+
+struct ParticleFilterConfig {
+  int num_particles = 1000;                   ///< thesis: 1000
+  double init_sigma_m = 10.0;                 ///< spread of particles drawn around a fix [m]
+  double position_diffusion_m_per_sqrt_s = 1.0;  ///< random-walk noise added in predict [m/sqrt(s)]
+  /** Per-particle velocity jitter around the running average [m/s], redrawn after every
+   *  update and held until the next (so the spread does not depend on how often predictTo is
+   *  called): the uncertainty of v-hat / h-hat in Eqs. 5.1-5.2. */
+  double velocity_sigma_mps = 0.3;
+  /** The same while no running-average velocity exists yet [m/s]. */
+  double unknown_velocity_sigma_mps = 1.5;
+  double velocity_window_s = 120.0;           ///< running-average window for speed/heading [s]
+  double min_velocity_baseline_s = 5.0;       ///< need this much estimate history for a velocity [s]
+  double max_speed_mps = 5.0;                 ///< clamp of the running-average speed [m/s]
+  double resample_ess_fraction = 1.0;         ///< resample if ESS < fraction * N (1 = every update)
+  double outlier_probability = 0.05;          ///< weight of the uniform (clutter) component
+  double outlier_extent_m = 5000.0;           ///< support of the uniform component [m]
+  /** Throws std::invalid_argument naming the bad field. */
+  void validate() const;
+};
+
+/** Range from a known source, for the range-likelihood update. */
+struct RangeObservation {
+  Eigen::Vector2d source = Eigen::Vector2d::Zero();  ///< source position [m]
+  double range_m = 0.0;                              ///< measured range [m]
+  double sigma_m = 1.0;                              ///< 1-sigma noise [m]
+};
+
+/** Snapshot of the estimate (what the planner and the ROS node consume). */
+struct TrackerState {
+  double t_s = 0.0;                ///< time of the estimate [s]
+  bool initialized = false;        ///< false until a prior or a fix initialised the filter
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< weighted mean [m]
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< running-average velocity [m/s]
+  double speed_mps = 0.0;          ///< |velocity| [m/s] (Eqs. 5.1-5.2 v-hat)
+  double heading_rad = 0.0;        ///< atan2(vy, vx) [rad] (Eqs. 5.1-5.2 h-hat)
+  Eigen::Matrix2d position_covariance = Eigen::Matrix2d::Zero();  ///< weighted particle cov [m^2]
+  int num_updates = 0;             ///< measurement updates fused so far
+};
+
+class ParticleFilter {
+ public:
+  /** @throws std::invalid_argument for an invalid config. */
+  ParticleFilter(const ParticleFilterConfig& config, std::uint64_t seed);
+
+  /** Draw all particles from N(mean, sigma^2 I) at time `t_s`, equal weights; keeps velocity. */
+  void initialize(const Eigen::Vector2d& mean, double sigma_m, double t_s);
+  /**
+   * Re-draw the cloud around `mean` at `t_s` (a fix far outside the cloud) and restart the
+   * velocity history from it: v-hat is unknown (zero, wide jitter) until the next fixes; the
+   * jump itself is never taken as motion (it would be, at up to max_speed, after a wrong fix).
+   */
+  void reinitialize(const Eigen::Vector2d& mean, double sigma_m, double t_s);
+  /** Clear the velocity history (running averages restart from zero speed). */
+  void resetVelocity();
+  bool initialized() const { return initialized_; }
+
+  /**
+   * Propagate all particles to `t_s` (>= time()) with Eqs. 5.1-5.2:
+   * x += (v-hat cos(h-hat) + dv_x,i) dt + w, y += (v-hat sin(h-hat) + dv_y,i) dt + w,
+   * w ~ N(0, q^2 dt), dv_i the particle's velocity jitter (see velocity_sigma_mps).
+   * @throws std::invalid_argument if t_s is before time() or not finite.
+   */
+  void predictTo(double t_s);
+
+  /**
+   * Bayes update with a position fix `z` [m] of covariance `cov` [m^2] (the trilateration
+   * measurement), with a uniform outlier component; then estimate, velocity history, resample.
+   */
+  void updatePosition(const Eigen::Vector2d& z, const Eigen::Matrix2d& cov);
+
+  /** Bayes update with the range likelihoods (one or more ranges, same time). */
+  void updateRanges(const std::vector<RangeObservation>& ranges);
+
+  /**
+   * Bayes update with externally computed per-particle log-likelihoods (size num_particles),
+   * e.g. a sensor model with detection probabilities (TargetTracker, ranges mode).
+   * `record_velocity` = false keeps the estimate out of the running-average history (an
+   * update that carried only negative information, i.e. misses, must not create a velocity).
+   * @throws std::invalid_argument on a size mismatch or a NaN entry.
+   */
+  void updateLogLikelihood(const std::vector<double>& log_lik, bool record_velocity = true);
+
+  /** Current estimate (weighted mean) and running-average velocity. */
+  TrackerState state() const;
+  /** Weighted mean [m]. */
+  Eigen::Vector2d mean() const;
+  /** Estimate propagated `horizon_s` ahead with the running-average velocity (no noise). */
+  Eigen::Vector2d predictMean(double horizon_s) const;
+  /** Particles propagated `horizon_s` ahead with the running-average velocity (no noise). */
+  std::vector<Eigen::Vector2d> predictParticles(double horizon_s) const;
+
+  double time() const { return t_s_; }
+  const std::vector<Eigen::Vector2d>& particles() const { return particles_; }
+  const std::vector<double>& weights() const { return weights_; }
+  /** Effective sample size 1 / sum w^2. */
+  double effectiveSampleSize() const;
+  /** Mahalanobis^2 distance of `z` from the particle cloud, with the extra covariance `cov`. */
+  double mahalanobis2(const Eigen::Vector2d& z, const Eigen::Matrix2d& cov) const;
+  /** Distance [m] from `z` to the nearest particle. */
+  double nearestParticleDistance(const Eigen::Vector2d& z) const;
+  const ParticleFilterConfig& config() const { return config_; }
+
+ private:
+  void finishUpdate(const std::vector<double>& log_lik, bool record_velocity = true);
+  void systematicResample();
+  void recordEstimate();
+  void updateVelocity();
+  void drawJitter();
+
+  ParticleFilterConfig config_;
+  std::mt19937_64 rng_;
+  std::vector<Eigen::Vector2d> particles_;
+  std::vector<Eigen::Vector2d> scratch_;
+  std::vector<Eigen::Vector2d> jitter_;
+  bool velocity_known_ = false;
+  bool force_record_ = false;
+  std::vector<double> weights_;
+  bool initialized_ = false;
+  double t_s_ = 0.0;
+  int num_updates_ = 0;
+  Eigen::Vector2d velocity_ = Eigen::Vector2d::Zero();
+  std::deque<std::pair<double, Eigen::Vector2d>> history_;  // (t, estimate after update)
+};
+
+}  // namespace tracking_planner

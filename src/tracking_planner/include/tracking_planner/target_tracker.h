@@ -1,0 +1,108 @@
+#pragma once
+/**
+ * @file target_tracker.h
+ * @brief The lead's estimator: groups the delivered range reports of each ping cycle and feeds
+ *        the particle filter, either with the trilateration of three ranges (the thesis) or
+ *        with the range likelihoods directly (option; also uses one or two ranges).
+ */
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tracking_planner/acoustic_channel.h"
+#include "tracking_planner/particle_filter.h"
+#include "tracking_planner/trilateration.h"
+
+namespace tracking_planner {
+
+enum class MeasurementMode {
+  kTrilateration,    ///< thesis: a fix from >= 3 ranges of one cycle, fused as a position
+  kRangeLikelihood,  ///< each detected range's likelihood (1, 2 or more ranges)
+};
+MeasurementMode measurementModeFromString(const std::string& s);  ///< "trilateration" | "ranges"
+std::string toString(MeasurementMode m);
+
+/** A range report as delivered to the lead (mirrors mrobot_msgs/RangeMeasurement). */
+struct RangeReport {
+  int cycle = 0;                 ///< ping cycle index (reports of one cycle are fused together)
+  int source = 0;                ///< index of the pinging vehicle/beacon
+  Eigen::Vector2d source_position = Eigen::Vector2d::Zero();  ///< at ping time [m]
+  double ping_time_s = 0.0;
+  double reply_time_s = 0.0;
+  double delivered_time_s = 0.0;
+  bool detected = false;
+  double range_m = 0.0;
+  double sigma_m = 1.0;
+};
+
+struct TrackerConfig {
+  MeasurementMode mode = MeasurementMode::kTrilateration;
+  int expected_reports = 3;        ///< a cycle is complete when this many reports arrived
+  double cycle_timeout_s = 10.0;   ///< ... or this long after its ping [s]
+  /** Shift a fix by v-hat (t_now - t_measurement) to compensate the acoustic delays. */
+  bool compensate_delay = false;
+  /** Reject a trilateration fix whose range residual RMS exceeds this multiple of sigma. */
+  double max_residual_sigma = 4.0;
+  /** Re-initialise the cloud around a good fix whose Mahalanobis distance exceeds this [sigma],
+   *  once a second fix consistent with it (reachable at max_speed_mps) confirms it. */
+  double reinit_gate_sigma = 6.0;
+  Eigen::Vector2d prior_position = Eigen::Vector2d(0.0, 1000.0);  ///< before any fix [m]
+  double prior_sigma_m = 300.0;                                   ///< [m]
+  bool reinit_on_first_fix = true; ///< thesis Fig. 5.2: particles drawn around the 1st fix
+  /**
+   * Ranges mode with a sensor model set (setSensorModel): each report's likelihood uses the
+   * channel's detection model at the particle, p(z | x) = P_t(x) N(z; |x - s|, sigma^2) +
+   * P_F(x) / max_range for a detection and 1 - P_t(x) - P_F(x) for a miss (negative
+   * information), P_t = P_D - P_F. false: Gaussian + uniform clutter mixture.
+   */
+  bool use_sensor_model = true;
+  TrilaterationOptions trilateration;
+  ParticleFilterConfig filter;
+  void validate() const;
+};
+
+/** Counters of what the tracker did with the reports. */
+struct TrackerStats {
+  int reports = 0, detections = 0, cycles = 0, fixes = 0, degenerate = 0, rejected = 0,
+      range_updates = 0, reinits = 0;
+};
+
+class TargetTracker {
+ public:
+  TargetTracker(const TrackerConfig& config, std::uint64_t seed);
+  /**
+   * The sonar/ROC model the ranges mode evaluates per particle (same model as the simulated
+   * channel). Not owned; must outlive the tracker; null disables it.
+   */
+  void setSensorModel(const AcousticChannel* channel) { sensor_ = channel; }
+  /** Start from the prior at time t0 [s]. */
+  void reset(double t0_s);
+  /** Queue a delivered report (any order); processed by advanceTo(). */
+  void addReport(const RangeReport& report);
+  /**
+   * Advance to `t_s`: complete cycles (all expected reports or timed out) are fused in order of
+   * completion at their completion time, then the filter is predicted to t_s.
+   */
+  void advanceTo(double t_s);
+  TrackerState state() const { return filter_.state(); }
+  const ParticleFilter& filter() const { return filter_; }
+  const TrackerStats& stats() const { return stats_; }
+  const TrackerConfig& config() const { return config_; }
+
+ private:
+  void fuseCycle(int cycle, double t_fuse);
+  TrackerConfig config_;
+  ParticleFilter filter_;
+  bool have_fix_ = false;
+  bool has_pending_reinit_ = false;
+  Eigen::Vector2d pending_reinit_ = Eigen::Vector2d::Zero();
+  double pending_reinit_t_ = 0.0;
+  const AcousticChannel* sensor_ = nullptr;
+  std::map<int, std::vector<RangeReport>> pending_;
+  TrackerStats stats_;
+};
+
+}  // namespace tracking_planner

@@ -1,0 +1,125 @@
+#pragma once
+/**
+ * @file tracking_mission.h
+ * @brief The per-trial tracking simulation engine (batch harness; the lead's ROS node reuses
+ *        its pieces: AcousticChannel, TargetTracker, ParticleFilter, UuvMotionPolicy).
+ *
+ * Usage:
+ * @code
+ *   TrialSet set = loadTrials(defaultConfigDir() + "/trials.yaml");
+ *   MissionConfig cfg = set.byId(0).forSolution(Solution::kLbl);
+ *   TrackingMission m(cfg, seed, makePolicy(cfg.policy, cfg));
+ *   while (!m.done()) m.step(1.0);        // or m.run();
+ *   MissionSummary s = m.summary();       // rmse_m, pcrlb_rmse_m, counters
+ *   const auto& log = m.samples();        // one MissionSample per sample_period_s
+ * @endcode
+ * Event-driven inside step(): pings every ping_period_s (all sensors together), echo replies
+ * and modem deliveries at their exact times, tracker fusion when a ping cycle is complete,
+ * policy calls every planning_period_s, samples every sample_period_s. Same seed -> identical
+ * run (independent RNG streams for channel, tracker and policy are derived from it).
+ */
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "tracking_planner/acoustic_channel.h"
+#include "tracking_planner/pcrlb.h"
+#include "tracking_planner/policy.h"
+#include "tracking_planner/target_tracker.h"
+#include "tracking_planner/trial_config.h"
+#include "tracking_planner/world.h"
+
+namespace tracking_planner {
+
+/** One logged sample (each sample_period_s). */
+struct MissionSample {
+  double t_s = 0.0;
+  Eigen::Vector2d truth = Eigen::Vector2d::Zero();     ///< target [m]
+  Eigen::Vector2d estimate = Eigen::Vector2d::Zero();  ///< weighted-mean estimate [m]
+  double error_m = 0.0;                                ///< |estimate - truth| [m]
+  double pcrlb_m = 0.0;                                ///< position bound sqrt(P_xx + P_yy) [m]
+  double est_speed_mps = 0.0, est_heading_rad = 0.0;
+  int fixes = 0;                                       ///< cumulative filter updates + re-inits
+  std::vector<Eigen::Vector2d> sensors;                ///< UUV/beacon positions [m]
+};
+
+/** Result figures of one run. */
+struct MissionSummary {
+  int trial = -1;
+  std::string solution, policy;
+  std::uint64_t seed = 0;
+  double duration_s = 0.0;
+  double rmse_m = 0.0;          ///< sqrt(mean error^2) over all samples (thesis "avg. RMSE")
+  double mean_error_m = 0.0;    ///< mean error over all samples
+  double final_error_m = 0.0;
+  double pcrlb_rmse_m = 0.0;    ///< sqrt(mean bound^2) over all samples
+  double time_first_fix_s = -1.0;
+  int pings = 0, target_echoes = 0, false_alarms = 0, misses = 0, dropped = 0, delivered = 0;
+  TrackerStats tracker;
+};
+
+class TrackingMission {
+ public:
+  /**
+   * @param config validated mission (throws std::invalid_argument otherwise)
+   * @param seed   master seed
+   * @param policy UUV motion policy (null -> StationaryPolicy)
+   * @param detection SNR -> (P_D, P_F) model (null -> makeInformationOptimalDetectionModel(
+   *                  config.detection_dof, config.detection_prior)); share one between runs
+   */
+  TrackingMission(const MissionConfig& config, std::uint64_t seed,
+                  std::shared_ptr<UuvMotionPolicy> policy = nullptr,
+                  std::shared_ptr<const DetectionModel> detection = nullptr);
+
+  /** Advance the simulation by dt_s [s] (> 0); no-op once done(). */
+  void step(double dt_s);
+  /** Step (1 s) until done(). */
+  void run();
+  bool done() const { return t_ >= duration_ - 1e-9; }
+  double time() const { return t_; }
+  /** Mission length [s]: until the target reaches end_x (capped by max_duration_s). */
+  double duration() const { return duration_; }
+
+  Eigen::Vector2d targetPosition() const { return target_.positionAt(t_); }
+  const std::vector<Eigen::Vector2d>& sensorPositions() const { return pos_; }
+  const TargetTracker& tracker() const { return tracker_; }
+  const AcousticChannel& channel() const { return channel_; }
+  const ScriptedTarget& target() const { return target_; }
+  const Pcrlb& pcrlb() const { return pcrlb_; }
+  const MissionConfig& config() const { return config_; }
+  const std::vector<MissionSample>& samples() const { return samples_; }
+  /** All ping outcomes so far (for analysis / the channel node tests). */
+  const std::vector<PingOutcome>& pings() const { return pings_; }
+  MissionSummary summary() const;
+
+ private:
+  void advanceWorld(double t_next);
+  void doPings();
+  void doPlan();
+  void doSample();
+
+  MissionConfig config_;
+  std::uint64_t seed_;
+  std::shared_ptr<UuvMotionPolicy> policy_;
+  AcousticChannel channel_;
+  ScriptedTarget target_;
+  TargetTracker tracker_;
+  Pcrlb pcrlb_;
+  std::mt19937_64 channel_rng_, policy_rng_;
+  double t_ = 0.0, duration_ = 0.0;
+  double next_ping_ = 0.0, next_plan_ = 0.0, next_sample_ = 0.0;
+  int cycle_ = 0;
+  std::vector<Eigen::Vector2d> pos_;
+  std::vector<double> heading_;
+  std::vector<std::deque<Eigen::Vector2d>> plan_;
+  std::deque<RangeReport> in_flight_;  // sorted by delivered_time_s
+  std::vector<PingOutcome> pings_;
+  std::vector<MissionSample> samples_;
+  double time_first_fix_ = -1.0;
+};
+
+}  // namespace tracking_planner

@@ -1,0 +1,95 @@
+#pragma once
+/**
+ * @file trial_config.h
+ * @brief Tracking trial configuration (Tables 5.2-5.5) and its YAML loader.
+ *
+ * Files (config/tracking/): `bedford_basin.yaml` (world, defaults, configurations 1/2,
+ * trajectories T1-T3, acoustic environments) and `trials.yaml` (trials 0-37, which names the
+ * world file). Every trial may override any default section; a user's file can add trials.
+ * The format is documented at the top of config/tracking/trials.yaml.
+ */
+
+#include <Eigen/Core>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tracking_planner/acoustic_channel.h"
+#include "tracking_planner/acoustics.h"
+#include "tracking_planner/pcrlb.h"
+#include "tracking_planner/target_tracker.h"
+#include "tracking_planner/world.h"
+
+namespace tracking_planner {
+
+constexpr double kKnotMps = 0.514444;  ///< 1 kn [m/s]
+
+enum class Solution { kLbl, kUuv };
+Solution solutionFromString(const std::string& s);  ///< "lbl" | "uuv"
+std::string toString(Solution s);
+
+/** Everything TrackingMission needs for one run (a trial resolved for one solution). */
+struct MissionConfig {
+  int trial_id = -1;
+  std::string description;
+  Solution solution = Solution::kLbl;
+  AcousticConfig acoustics;
+  ChannelConfig channel;
+  TrackerConfig tracker;
+  PcrlbConfig pcrlb;
+  TrajectorySpec trajectory;
+  double target_speed_mps = 2.0 * kKnotMps;
+  std::vector<Eigen::Vector2d> sensor_positions;  ///< LBL beacons = UUV starts [m]
+  double uuv_speed_mps = 2.0 * kKnotMps;          ///< 0 -> stationary UUVs
+  int lead_index = 0;                             ///< receiver of all reports (UUV 1)
+  double ping_period_s = 10.0;                    ///< all sensors ping together every period
+  double first_ping_s = 1.0;
+  double max_duration_s = 12000.0;                ///< cap if the target never reaches end_x
+  double sample_period_s = 1.0;                   ///< RMSE sampling (thesis: 1 s)
+  double planning_period_s = 1.0;                 ///< how often the policy is asked
+  double waypoint_acceptance_m = 5.0;
+  Polygon boundary;
+  int detection_dof = 4;                          ///< chi-squared nu of the ROC
+  double detection_prior = 0.5;                   ///< prior of the information measure
+  std::string policy = "stationary";              ///< used for Solution::kUuv
+  std::string planner_yaml;                       ///< raw `planner:` section for the policy
+  void validate() const;
+};
+
+/** Thesis reference values for a trial (NaN when not given). */
+struct ThesisReference {
+  double lbl_rmse_m = std::numeric_limits<double>::quiet_NaN();
+  double uuv_rmse_m = std::numeric_limits<double>::quiet_NaN();
+  double one_way_snr_6km_db = std::numeric_limits<double>::quiet_NaN();
+};
+
+/** One trial as defined in the YAML file (before choosing the solution). */
+struct TrialSpec {
+  int id = -1;
+  std::string trajectory_name, configuration_name, environment_name;
+  double target_speed_kn = 0.0, uuv_speed_kn = 0.0;
+  ThesisReference thesis;
+  MissionConfig base;  ///< fully resolved, solution not yet applied
+  /** Mission config for one solution: LBL -> stationary beacons; UUV -> policy (stationary
+   *  if uuv_speed_kn == 0, e.g. trials 0 and 19). */
+  MissionConfig forSolution(Solution s) const;
+};
+
+/** A loaded trials file. */
+struct TrialSet {
+  std::string trials_file, world_file;
+  std::vector<TrialSpec> trials;
+  const TrialSpec& byId(int id) const;  ///< @throws std::out_of_range naming the id
+};
+
+/**
+ * Load a trials file; its `world:` entry (path relative to the trials file) gives the world.
+ * @throws std::invalid_argument (with file and field) on malformed YAML or bad values.
+ */
+TrialSet loadTrials(const std::string& trials_file);
+
+/** Directory of the shipped config/tracking files (compiled in). */
+std::string defaultConfigDir();
+
+}  // namespace tracking_planner

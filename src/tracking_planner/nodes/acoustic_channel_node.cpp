@@ -1,0 +1,21 @@
+// Simulated acoustic channel: TWTT ranging of the target by the UUVs/LBL beacons and delivery
+// of each report to the lead over the modem link. See src/ros/acoustic_channel_node.h.
+#include <ros/ros.h>
+
+#include "../src/ros/acoustic_channel_node.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "acoustic_channel_node");
+  ros::NodeHandle nh, pnh("~");
+  std::unique_ptr<tracking_planner::AcousticChannelNode> node;
+  try {
+    node = std::make_unique<tracking_planner::AcousticChannelNode>(
+        nh, pnh, tracking_planner::loadChannelNodeConfig(pnh));
+  } catch (const std::exception& e) {
+    ROS_ERROR_STREAM("acoustic_channel_node: bad configuration: " << e.what());
+    ros::requestShutdown();
+    return 1;
+  }
+  ros::spin();
+  return 0;
+}

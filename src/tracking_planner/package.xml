@@ -1,0 +1,24 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>tracking_planner</name>
+  <version>0.1.0</version>
+  <description>Thesis ch. 5: 3-UUV / LBL tracking of an evasive target. ROS-free core (sonar
+    equation, acoustic channel, particle filter, trilateration, PCRLB, TrackingMission engine,
+    trial configuration), the acoustic channel node and the tracking_trials batch runner. The
+    collaborative Q-learning planner of issue #7 plugs into the UuvMotionPolicy interface.</description>
+  <maintainer email="mrobot@example.org">mrobot developers</maintainer>
+  <license>BSD</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <depend>mrobot_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>search_planner</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+</package>

@@ -1,0 +1,210 @@
+#include "acoustic_channel_node.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "tracking_planner/trial_config.h"
+
+namespace tracking_planner {
+namespace {
+
+template <typename T>
+void param(const ros::NodeHandle& pnh, const std::string& name, T& value) {
+  pnh.param(name, value, value);
+}
+
+}  // namespace
+
+ChannelNodeConfig loadChannelNodeConfig(const ros::NodeHandle& pnh) {
+  ChannelNodeConfig c;
+  // ~trial (with ~trials_file, ~solution): start from that trial's acoustic environment,
+  // channel, ping period and (LBL) beacon positions; the parameters below still override.
+  int trial = -1;
+  if (pnh.getParam("trial", trial)) {
+    std::string trials_file = defaultConfigDir() + "/trials.yaml", solution = "uuv";
+    param(pnh, "trials_file", trials_file);
+    param(pnh, "solution", solution);
+    const MissionConfig m = loadTrials(trials_file).byId(trial).forSolution(solutionFromString(solution));
+    c.acoustics = m.acoustics;
+    c.channel = m.channel;
+    c.ping_period_s = m.ping_period_s;
+    c.detection_dof = m.detection_dof;
+    c.detection_prior = m.detection_prior;
+    c.lead_index = m.lead_index;
+    if (m.solution == Solution::kLbl) c.lbl_beacons = m.sensor_positions;
+  }
+  param(pnh, "sources", c.sources);
+  XmlRpc::XmlRpcValue beacons;
+  if (pnh.getParam("lbl_beacons", beacons)) {
+    if (beacons.getType() != XmlRpc::XmlRpcValue::TypeArray)
+      throw std::invalid_argument("~lbl_beacons must be a list of [x, y]");
+    for (int i = 0; i < beacons.size(); ++i) {
+      if (beacons[i].getType() != XmlRpc::XmlRpcValue::TypeArray || beacons[i].size() != 2)
+        throw std::invalid_argument("~lbl_beacons[" + std::to_string(i) + "] must be [x, y]");
+      auto num = [&](XmlRpc::XmlRpcValue& v) {
+        if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<double>(static_cast<int>(v));
+        if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(v);
+        throw std::invalid_argument("~lbl_beacons[" + std::to_string(i) + "] is not numeric");
+      };
+      c.lbl_beacons.emplace_back(num(beacons[i][0]), num(beacons[i][1]));
+    }
+  }
+  param(pnh, "lead_index", c.lead_index);
+  param(pnh, "ranges_topic", c.ranges_topic);
+  param(pnh, "target_odom_topic", c.target_odom_topic);
+  param(pnh, "ping_period_s", c.ping_period_s);
+  int seed = static_cast<int>(c.seed);
+  param(pnh, "seed", seed);
+  c.seed = static_cast<std::uint64_t>(seed);
+  param(pnh, "detection_dof", c.detection_dof);
+  param(pnh, "detection_prior", c.detection_prior);
+  auto& a = c.acoustics;
+  param(pnh, "acoustics/frequency_khz", a.frequency_khz);
+  param(pnh, "acoustics/power_w", a.power_w);
+  param(pnh, "acoustics/temperature_c", a.temperature_c);
+  param(pnh, "acoustics/salinity_ppt", a.salinity_ppt);
+  param(pnh, "acoustics/ph", a.ph);
+  param(pnh, "acoustics/depth_m", a.depth_m);
+  param(pnh, "acoustics/noise_level_db", a.noise_level_db);
+  param(pnh, "acoustics/transition_range_m", a.transition_range_m);
+  param(pnh, "acoustics/broadside_ts_db", a.target.broadside_ts_db);
+  std::string spreading = toString(a.spreading), aspect;
+  param(pnh, "acoustics/spreading", spreading);
+  a.spreading = spreadingFromString(spreading);
+  if (pnh.getParam("acoustics/aspect_model", aspect)) a.target.aspect_model = aspectModelFromString(aspect);
+  auto& ch = c.channel;
+  param(pnh, "channel/sound_speed_mps", ch.sound_speed_mps);
+  param(pnh, "channel/range_sigma_m", ch.range_sigma_m);
+  param(pnh, "channel/max_range_m", ch.max_range_m);
+  param(pnh, "channel/comm_snr_threshold_db", ch.comm_snr_threshold_db);
+  param(pnh, "channel/modem_latency_s", ch.modem_latency_s);
+  a.validate();
+  ch.validate();
+  const std::size_t n = c.lbl_beacons.empty() ? c.sources.size() : c.lbl_beacons.size();
+  if (n == 0) throw std::invalid_argument("~sources (or ~lbl_beacons) must not be empty");
+  if (c.lead_index < 0 || c.lead_index >= static_cast<int>(n))
+    throw std::invalid_argument("~lead_index " + std::to_string(c.lead_index) + " out of range");
+  if (!(c.ping_period_s > 0.0)) throw std::invalid_argument("~ping_period_s must be > 0");
+  if (c.detection_dof < 1) throw std::invalid_argument("~detection_dof must be >= 1");
+  if (!(c.detection_prior > 0.0 && c.detection_prior < 1.0))
+    throw std::invalid_argument("~detection_prior must be in (0, 1)");
+  return c;
+}
+
+AcousticChannelNode::AcousticChannelNode(ros::NodeHandle nh, ros::NodeHandle pnh,
+                                         const ChannelNodeConfig& config)
+    : config_(config),
+      channel_(config.acoustics, config.channel,
+               makeInformationOptimalDetectionModel(config.detection_dof, config.detection_prior)),
+      rng_(config.seed) {
+  pub_ = nh.advertise<mrobot_msgs::RangeMeasurement>(config_.ranges_topic, 50);
+  if (config_.lbl_beacons.empty()) {
+    sources_.resize(config_.sources.size());
+    for (std::size_t i = 0; i < config_.sources.size(); ++i) {
+      subs_.push_back(nh.subscribe<nav_msgs::Odometry>(
+          "/" + config_.sources[i] + "/odom", 10,
+          [this, i](const nav_msgs::Odometry::ConstPtr& m) { onSourceOdom(i, m); }));
+    }
+  } else {
+    config_.sources.clear();
+    for (std::size_t i = 0; i < config_.lbl_beacons.size(); ++i) {
+      Pose2 p;
+      p.valid = true;
+      p.p = config_.lbl_beacons[i];
+      sources_.push_back(p);
+      config_.sources.push_back("lbl" + std::to_string(i + 1));
+    }
+  }
+  subs_.push_back(nh.subscribe(config_.target_odom_topic, 10, &AcousticChannelNode::onTargetOdom, this));
+  ping_timer_ = pnh.createTimer(ros::Duration(config_.ping_period_s), &AcousticChannelNode::onPing, this);
+  deliver_timer_ = pnh.createTimer(ros::Duration(0.05), &AcousticChannelNode::onDeliver, this);
+  ROS_INFO_STREAM("acoustic_channel_node: " << sources_.size() << " sources, lead "
+                  << config_.sources[config_.lead_index] << ", NL " << config_.acoustics.noise_level_db
+                  << " dB, " << toString(config_.acoustics.spreading) << " spreading, ping every "
+                  << config_.ping_period_s << " s -> " << config_.ranges_topic);
+}
+
+bool AcousticChannelNode::toPose(const nav_msgs::Odometry& m, Pose2& out) {
+  const auto& p = m.pose.pose.position;
+  const auto& q = m.pose.pose.orientation;
+  const auto& v = m.twist.twist.linear;
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(q.w) || !std::isfinite(q.z) ||
+      !std::isfinite(v.x) || !std::isfinite(v.y))
+    return false;
+  out.valid = true;
+  out.stamp = m.header.stamp.toSec();
+  out.p = Eigen::Vector2d(p.x, p.y);
+  out.yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  // twist is in the child (body) frame per nav_msgs/Odometry: rotate to map.
+  out.v = Eigen::Vector2d(std::cos(out.yaw) * v.x - std::sin(out.yaw) * v.y,
+                          std::sin(out.yaw) * v.x + std::cos(out.yaw) * v.y);
+  return true;
+}
+
+void AcousticChannelNode::onSourceOdom(std::size_t i, const nav_msgs::Odometry::ConstPtr& m) {
+  Pose2 p;
+  if (!toPose(*m, p)) {
+    ROS_WARN_THROTTLE(5.0, "acoustic_channel_node: ignoring non-finite odom of %s", config_.sources[i].c_str());
+    return;
+  }
+  sources_[i] = p;
+}
+
+void AcousticChannelNode::onTargetOdom(const nav_msgs::Odometry::ConstPtr& m) {
+  Pose2 p;
+  if (!toPose(*m, p)) {
+    ROS_WARN_THROTTLE(5.0, "acoustic_channel_node: ignoring non-finite target odom");
+    return;
+  }
+  target_ = p;
+}
+
+void AcousticChannelNode::onPing(const ros::TimerEvent&) {
+  if (!target_.valid) {
+    ROS_WARN_THROTTLE(10.0, "acoustic_channel_node: no target odom yet, not pinging");
+    return;
+  }
+  const double now = ros::Time::now().toSec();
+  const Pose2 tgt = target_;
+  TargetTruth truth;  // constant-velocity extrapolation of the latest true target pose
+  truth.position_at = [tgt](double t) { return Eigen::Vector2d(tgt.p + tgt.v * (t - tgt.stamp)); };
+  truth.heading_at = [tgt](double) {
+    return tgt.v.norm() > 1e-3 ? std::atan2(tgt.v.y(), tgt.v.x()) : tgt.yaw;
+  };
+  const Pose2& lead = sources_[config_.lead_index];
+  for (std::size_t i = 0; i < sources_.size(); ++i) {
+    if (!sources_[i].valid || !lead.valid) continue;
+    try {
+      const bool is_lead = static_cast<int>(i) == config_.lead_index;
+      const PingOutcome o = channel_.ping(static_cast<int>(i), sources_[i].p, now, truth, lead.p, is_lead, rng_);
+      if (!o.delivered) continue;  // relay below the one-way SNR threshold: lost
+      mrobot_msgs::RangeMeasurement msg;
+      msg.header.stamp = ros::Time(o.delivered_time_s);
+      msg.header.frame_id = "map";
+      msg.source = config_.sources[i];
+      msg.receiver = config_.sources[config_.lead_index];
+      msg.ping_time = ros::Time(o.ping_time_s);
+      msg.reply_time = ros::Time(o.reply_time_s);
+      msg.source_position.x = o.source_position.x();
+      msg.source_position.y = o.source_position.y();
+      msg.detected = o.detected;
+      msg.false_alarm = o.false_alarm;
+      msg.range_m = o.detected ? o.range_m : 0.0;
+      msg.sigma_m = config_.channel.range_sigma_m;
+      msg.snr_db = o.snr_db;
+      pending_.emplace(o.delivered_time_s, msg);
+    } catch (const std::exception& e) {
+      ROS_ERROR_STREAM("acoustic_channel_node: ping of " << config_.sources[i] << " failed: " << e.what());
+    }
+  }
+}
+
+void AcousticChannelNode::onDeliver(const ros::TimerEvent&) {
+  const double now = ros::Time::now().toSec();
+  while (!pending_.empty() && pending_.begin()->first <= now) {
+    pub_.publish(pending_.begin()->second);
+    pending_.erase(pending_.begin());
+  }
+}
+
+}  // namespace tracking_planner

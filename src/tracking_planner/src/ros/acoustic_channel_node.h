@@ -1,0 +1,72 @@
+#pragma once
+// ROS glue of the simulated acoustic channel (private header of acoustic_channel_node).
+#include <mrobot_msgs/RangeMeasurement.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "tracking_planner/acoustic_channel.h"
+
+namespace tracking_planner {
+
+/** Config of the node, loaded from the private namespace (see loadChannelNodeConfig). */
+struct ChannelNodeConfig {
+  std::vector<std::string> sources{"uuv1", "uuv2", "uuv3"};  ///< pinging vehicles (odom topics)
+  std::vector<Eigen::Vector2d> lbl_beacons;  ///< if non-empty: stationary beacons lbl1..n instead
+  int lead_index = 0;                         ///< receiver (UUV 1)
+  std::string ranges_topic = "/uuv1/ranges";
+  std::string target_odom_topic = "/target/odom";
+  double ping_period_s = 10.0;
+  std::uint64_t seed = 1;
+  int detection_dof = 4;
+  double detection_prior = 0.5;
+  AcousticConfig acoustics;
+  ChannelConfig channel;
+};
+
+/**
+ * Reads ~sources, ~lbl_beacons ([[x, y], ...]), ~lead_index, ~ranges_topic,
+ * ~target_odom_topic, ~ping_period_s, ~seed, ~detection_dof, ~detection_prior,
+ * ~acoustics/{frequency_khz, power_w, temperature_c, salinity_ppt, ph, depth_m, noise_level_db,
+ * spreading, transition_range_m, broadside_ts_db, aspect_model},
+ * ~channel/{sound_speed_mps, range_sigma_m, max_range_m, comm_snr_threshold_db, modem_latency_s}
+ * starting from the struct defaults; validates.
+ * @throws std::invalid_argument naming the bad parameter.
+ */
+ChannelNodeConfig loadChannelNodeConfig(const ros::NodeHandle& pnh);
+
+class AcousticChannelNode {
+ public:
+  AcousticChannelNode(ros::NodeHandle nh, ros::NodeHandle pnh, const ChannelNodeConfig& config);
+
+ private:
+  struct Pose2 {
+    bool valid = false;
+    double stamp = 0.0;
+    Eigen::Vector2d p = Eigen::Vector2d::Zero();
+    Eigen::Vector2d v = Eigen::Vector2d::Zero();
+    double yaw = 0.0;
+  };
+  static bool toPose(const nav_msgs::Odometry& m, Pose2& out);
+  void onSourceOdom(std::size_t i, const nav_msgs::Odometry::ConstPtr& m);
+  void onTargetOdom(const nav_msgs::Odometry::ConstPtr& m);
+  void onPing(const ros::TimerEvent&);
+  void onDeliver(const ros::TimerEvent&);
+
+  ChannelNodeConfig config_;
+  AcousticChannel channel_;
+  std::mt19937_64 rng_;
+  ros::Publisher pub_;
+  std::vector<ros::Subscriber> subs_;
+  ros::Timer ping_timer_, deliver_timer_;
+  std::vector<Pose2> sources_;
+  Pose2 target_;
+  std::multimap<double, mrobot_msgs::RangeMeasurement> pending_;  // by delivery time
+};
+
+}  // namespace tracking_planner

@@ -1,0 +1,196 @@
+#include "tracking_planner/target_tracker.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace tracking_planner {
+
+MeasurementMode measurementModeFromString(const std::string& s) {
+  if (s == "trilateration") return MeasurementMode::kTrilateration;
+  if (s == "ranges") return MeasurementMode::kRangeLikelihood;
+  throw std::invalid_argument("tracker: unknown measurement mode '" + s +
+                              "' (expected trilateration | ranges)");
+}
+
+std::string toString(MeasurementMode m) {
+  return m == MeasurementMode::kTrilateration ? "trilateration" : "ranges";
+}
+
+void TrackerConfig::validate() const {
+  if (expected_reports < 1) throw std::invalid_argument("tracker: expected_reports must be >= 1");
+  if (!(cycle_timeout_s > 0.0)) throw std::invalid_argument("tracker: cycle_timeout_s must be > 0");
+  if (!(max_residual_sigma > 0.0)) throw std::invalid_argument("tracker: max_residual_sigma must be > 0");
+  if (!(reinit_gate_sigma > 0.0)) throw std::invalid_argument("tracker: reinit_gate_sigma must be > 0");
+  if (!prior_position.allFinite()) throw std::invalid_argument("tracker: prior_position not finite");
+  if (!(prior_sigma_m > 0.0)) throw std::invalid_argument("tracker: prior_sigma_m must be > 0");
+  trilateration.validate();
+  filter.validate();
+}
+
+TargetTracker::TargetTracker(const TrackerConfig& config, std::uint64_t seed)
+    : config_(config), filter_(config.filter, seed) {
+  config_.validate();
+  reset(0.0);
+}
+
+void TargetTracker::reset(double t0_s) {
+  filter_.initialize(config_.prior_position, config_.prior_sigma_m, t0_s);
+  filter_.resetVelocity();
+  have_fix_ = false;
+  has_pending_reinit_ = false;
+  pending_.clear();
+  stats_ = TrackerStats();
+}
+
+void TargetTracker::addReport(const RangeReport& r) {
+  if (!r.source_position.allFinite() || !std::isfinite(r.range_m) || !(r.sigma_m > 0.0))
+    throw std::invalid_argument("tracker: report with non-finite position/range or sigma <= 0");
+  ++stats_.reports;
+  if (r.detected) ++stats_.detections;
+  pending_[r.cycle].push_back(r);
+}
+
+void TargetTracker::advanceTo(double t_s) {
+  // Fuse cycles in ping order once complete; a complete cycle is fused at its completion time.
+  while (!pending_.empty()) {
+    auto it = pending_.begin();
+    const auto& reps = it->second;
+    double last_delivery = 0.0;
+    for (const auto& r : reps) last_delivery = std::max(last_delivery, r.delivered_time_s);
+    const double timeout = reps.front().ping_time_s + config_.cycle_timeout_s;
+    double t_fuse;
+    if (static_cast<int>(reps.size()) >= config_.expected_reports) {
+      t_fuse = last_delivery;
+    } else if (t_s >= timeout) {
+      t_fuse = std::max(timeout, last_delivery);
+    } else {
+      break;
+    }
+    if (t_fuse > t_s) break;
+    const int cycle = it->first;
+    fuseCycle(cycle, std::max(t_fuse, filter_.time()));
+    pending_.erase(cycle);
+  }
+  if (t_s > filter_.time()) filter_.predictTo(t_s);
+}
+
+void TargetTracker::fuseCycle(int cycle, double t_fuse) {
+  ++stats_.cycles;
+  const auto& reps = pending_.at(cycle);
+  filter_.predictTo(t_fuse);
+  std::vector<Eigen::Vector2d> anchors;
+  std::vector<double> ranges;
+  std::vector<RangeObservation> obs;
+  double t_meas = 0.0;
+  for (const auto& r : reps) {
+    if (!r.detected) continue;
+    anchors.push_back(r.source_position);
+    ranges.push_back(r.range_m);
+    obs.push_back({r.source_position, r.range_m, r.sigma_m});
+    t_meas += 0.5 * (r.ping_time_s + r.reply_time_s);  // reflection time
+  }
+  const bool sensor_model = config_.mode == MeasurementMode::kRangeLikelihood &&
+                            config_.use_sensor_model && sensor_ != nullptr;
+  if (anchors.empty() && !sensor_model) return;
+  if (!anchors.empty()) t_meas /= static_cast<double>(anchors.size());
+  const TrackerState s = filter_.state();
+  const Eigen::Vector2d shift =
+      config_.compensate_delay ? Eigen::Vector2d(s.velocity * std::max(0.0, t_fuse - t_meas))
+                               : Eigen::Vector2d::Zero();
+
+  TrilaterationResult fix;
+  bool fix_ok = false;
+  if (anchors.size() >= 3) {
+    fix = trilaterate(anchors, ranges, config_.trilateration);
+    if (fix.ok()) {
+      if (fix.residual_rms_m > config_.max_residual_sigma * config_.trilateration.sigma_m) {
+        ++stats_.rejected;  // inconsistent ranges (a false alarm among them)
+      } else {
+        fix_ok = true;
+        fix.position += shift;
+      }
+    } else {
+      ++stats_.degenerate;
+    }
+  }
+
+  // First fix (thesis Fig. 5.2) or a fix far outside the cloud: re-initialise around it.
+  if (fix_ok) {
+    const bool first = !have_fix_ && config_.reinit_on_first_fix;
+    const double m2 = filter_.mahalanobis2(fix.position, fix.covariance);
+    // "Far": outside the Gaussian gate of the cloud, or no particle can explain the fix (a
+    // sparse cloud tail: the update would leave every weight at the clutter level).
+    const double fix_sigma = std::sqrt(fix.covariance.eigenvalues().real().maxCoeff() +
+                                       config_.filter.init_sigma_m * config_.filter.init_sigma_m);
+    const bool far = m2 > config_.reinit_gate_sigma * config_.reinit_gate_sigma ||
+                     filter_.nearestParticleDistance(fix.position) > config_.reinit_gate_sigma * fix_sigma;
+    if (first || far) {
+      // A fix far outside the cloud re-initialises only when confirmed by a second one that
+      // is consistent with it (reachable at max speed): one false-alarm fix must not move
+      // the track (2-of-2 confirmation; the very first fix re-initialises directly).
+      const double reach = config_.filter.max_speed_mps * (t_fuse - pending_reinit_t_) +
+                           config_.reinit_gate_sigma * config_.trilateration.sigma_m;
+      const bool confirmed = has_pending_reinit_ && (fix.position - pending_reinit_).norm() <= reach;
+      if (first || confirmed) {
+        filter_.reinitialize(fix.position, config_.filter.init_sigma_m, t_fuse);
+        ++stats_.reinits;
+        have_fix_ = true;
+        has_pending_reinit_ = false;
+        ++stats_.fixes;
+        return;
+      }
+      has_pending_reinit_ = true;
+      pending_reinit_ = fix.position;
+      pending_reinit_t_ = t_fuse;
+      ++stats_.rejected;
+      if (config_.mode == MeasurementMode::kTrilateration) return;
+      fix_ok = false;  // ranges mode: still fuse the ranges, but not as a fix for v-hat
+    } else {
+      has_pending_reinit_ = false;
+    }
+    have_fix_ = true;
+  }
+
+  if (config_.mode == MeasurementMode::kTrilateration) {
+    if (!fix_ok) return;
+    filter_.updatePosition(fix.position, fix.covariance);
+    ++stats_.fixes;
+  } else if (sensor_model) {
+    const auto& parts = filter_.particles();
+    std::vector<double> log_lik(parts.size(), 0.0);
+    const double max_r = sensor_->config().max_range_m;
+    constexpr double kTwoPi = 6.283185307179586;
+    for (const auto& r : reps) {
+      const Eigen::Vector2d src = r.source_position + shift;
+      const double norm = 1.0 / (std::sqrt(kTwoPi) * r.sigma_m);
+      for (std::size_t i = 0; i < parts.size(); ++i) {
+        const double d = (parts[i] - src).norm();
+        const double aspect = aspectAngleRad(parts[i].x(), parts[i].y(), s.heading_rad, src.x(), src.y());
+        const OperatingPoint op = sensor_->detection().operatingPoint(sensor_->acoustics().activeSnrDb(d, aspect));
+        const double p_t = std::max(0.0, op.p_d - op.p_f);
+        double lik;
+        if (r.detected) {
+          const double e = (d - r.range_m) / r.sigma_m;
+          lik = p_t * norm * std::exp(-0.5 * e * e) + op.p_f / max_r;
+        } else {
+          lik = 1.0 - p_t - op.p_f;
+        }
+        log_lik[i] += std::log(std::max(lik, 1e-12));
+      }
+    }
+    // v-hat only from cycles with a consistent 3-range fix: range-only and miss-only updates
+    // move a multimodal cloud, which the running average would mistake for target motion.
+    filter_.updateLogLikelihood(log_lik, fix_ok);
+    ++stats_.range_updates;
+    if (fix_ok) ++stats_.fixes;
+  } else {
+    for (auto& o : obs) o.source += shift;  // equivalent to shifting the target by v-hat dt
+    filter_.updateRanges(obs);
+    ++stats_.range_updates;
+    if (fix_ok) ++stats_.fixes;
+  }
+}
+
+}  // namespace tracking_planner

@@ -1,0 +1,373 @@
+#include "tracking_planner/trial_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "tracking_planner/policy.h"
+
+namespace tracking_planner {
+namespace {
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw std::invalid_argument(where + ": " + what);
+}
+
+void checkKeys(const YAML::Node& n, const std::string& where, const std::set<std::string>& allowed) {
+  if (!n) return;
+  if (!n.IsMap()) fail(where, "expected a map");
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    if (!allowed.count(k)) fail(where, "unknown key '" + k + "'");
+  }
+}
+
+template <typename T>
+void get(const YAML::Node& n, const char* key, T& out, const std::string& where) {
+  if (!n || !n[key]) return;
+  try {
+    out = n[key].as<T>();
+  } catch (const YAML::Exception& e) {
+    fail(where + "." + key, std::string("bad value (") + e.what() + ")");
+  }
+}
+
+Eigen::Vector2d vec2(const YAML::Node& n, const std::string& where) {
+  if (!n.IsSequence() || n.size() != 2) fail(where, "expected [x, y]");
+  try {
+    return Eigen::Vector2d(n[0].as<double>(), n[1].as<double>());
+  } catch (const YAML::Exception& e) {
+    fail(where, std::string("bad number (") + e.what() + ")");
+  }
+}
+
+void getVec2(const YAML::Node& n, const char* key, Eigen::Vector2d& out, const std::string& where) {
+  if (n && n[key]) out = vec2(n[key], where + "." + key);
+}
+
+std::vector<Eigen::Vector2d> points(const YAML::Node& n, const std::string& where) {
+  if (!n || !n.IsSequence()) fail(where, "expected a list of [x, y]");
+  std::vector<Eigen::Vector2d> out;
+  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(vec2(n[i], where + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+void applyMission(const YAML::Node& n, MissionConfig& c, const std::string& w) {
+  checkKeys(n, w, {"ping_period_s", "first_ping_s", "max_duration_s", "sample_period_s",
+                   "planning_period_s", "waypoint_acceptance_m", "lead_index", "detection_dof",
+                   "detection_prior", "policy"});
+  get(n, "ping_period_s", c.ping_period_s, w);
+  get(n, "first_ping_s", c.first_ping_s, w);
+  get(n, "max_duration_s", c.max_duration_s, w);
+  get(n, "sample_period_s", c.sample_period_s, w);
+  get(n, "planning_period_s", c.planning_period_s, w);
+  get(n, "waypoint_acceptance_m", c.waypoint_acceptance_m, w);
+  get(n, "lead_index", c.lead_index, w);
+  get(n, "detection_dof", c.detection_dof, w);
+  get(n, "detection_prior", c.detection_prior, w);
+  get(n, "policy", c.policy, w);
+}
+
+void applyAcoustics(const YAML::Node& n, AcousticConfig& a, const std::string& w) {
+  checkKeys(n, w, {"frequency_khz", "power_w", "temperature_c", "salinity_ppt", "ph", "depth_m",
+                   "noise_level_db", "spreading", "transition_range_m",
+                   "absorption_override_db_per_km", "target"});
+  get(n, "frequency_khz", a.frequency_khz, w);
+  get(n, "power_w", a.power_w, w);
+  get(n, "temperature_c", a.temperature_c, w);
+  get(n, "salinity_ppt", a.salinity_ppt, w);
+  get(n, "ph", a.ph, w);
+  get(n, "depth_m", a.depth_m, w);
+  get(n, "noise_level_db", a.noise_level_db, w);
+  get(n, "transition_range_m", a.transition_range_m, w);
+  get(n, "absorption_override_db_per_km", a.absorption_override_db_per_km, w);
+  if (n && n["spreading"]) a.spreading = spreadingFromString(n["spreading"].as<std::string>());
+  if (n && n["target"]) {
+    const YAML::Node t = n["target"];
+    const std::string wt = w + ".target";
+    checkKeys(t, wt, {"length_m", "beam_m", "draught_m", "aspect_model", "broadside_ts_db"});
+    get(t, "length_m", a.target.length_m, wt);
+    get(t, "beam_m", a.target.beam_m, wt);
+    get(t, "draught_m", a.target.draught_m, wt);
+    get(t, "broadside_ts_db", a.target.broadside_ts_db, wt);
+    if (t["aspect_model"]) a.target.aspect_model = aspectModelFromString(t["aspect_model"].as<std::string>());
+  }
+}
+
+void applyChannel(const YAML::Node& n, ChannelConfig& c, const std::string& w) {
+  checkKeys(n, w, {"sound_speed_mps", "range_sigma_m", "max_range_m", "comm_snr_threshold_db",
+                   "modem_latency_s"});
+  get(n, "sound_speed_mps", c.sound_speed_mps, w);
+  get(n, "range_sigma_m", c.range_sigma_m, w);
+  get(n, "max_range_m", c.max_range_m, w);
+  get(n, "comm_snr_threshold_db", c.comm_snr_threshold_db, w);
+  get(n, "modem_latency_s", c.modem_latency_s, w);
+}
+
+void applyTracker(const YAML::Node& n, TrackerConfig& c, const std::string& w) {
+  checkKeys(n, w, {"mode", "expected_reports", "cycle_timeout_s", "compensate_delay",
+                   "max_residual_sigma", "reinit_gate_sigma", "prior_position", "prior_sigma_m",
+                   "reinit_on_first_fix", "use_sensor_model", "trilateration", "filter"});
+  if (n && n["mode"]) c.mode = measurementModeFromString(n["mode"].as<std::string>());
+  get(n, "expected_reports", c.expected_reports, w);
+  get(n, "cycle_timeout_s", c.cycle_timeout_s, w);
+  get(n, "compensate_delay", c.compensate_delay, w);
+  get(n, "max_residual_sigma", c.max_residual_sigma, w);
+  get(n, "reinit_gate_sigma", c.reinit_gate_sigma, w);
+  getVec2(n, "prior_position", c.prior_position, w);
+  get(n, "prior_sigma_m", c.prior_sigma_m, w);
+  get(n, "reinit_on_first_fix", c.reinit_on_first_fix, w);
+  get(n, "use_sensor_model", c.use_sensor_model, w);
+  if (n && n["trilateration"]) {
+    const YAML::Node t = n["trilateration"];
+    const std::string wt = w + ".trilateration";
+    checkKeys(t, wt, {"max_gdop", "min_condition", "max_iterations", "tolerance_m"});
+    get(t, "max_gdop", c.trilateration.max_gdop, wt);
+    get(t, "min_condition", c.trilateration.min_condition, wt);
+    get(t, "max_iterations", c.trilateration.max_iterations, wt);
+    get(t, "tolerance_m", c.trilateration.tolerance_m, wt);
+  }
+  if (n && n["filter"]) {
+    const YAML::Node f = n["filter"];
+    const std::string wf = w + ".filter";
+    auto& p = c.filter;
+    checkKeys(f, wf, {"num_particles", "init_sigma_m", "position_diffusion_m_per_sqrt_s",
+                      "velocity_sigma_mps", "unknown_velocity_sigma_mps", "velocity_window_s",
+                      "min_velocity_baseline_s", "max_speed_mps", "resample_ess_fraction",
+                      "outlier_probability", "outlier_extent_m"});
+    get(f, "num_particles", p.num_particles, wf);
+    get(f, "init_sigma_m", p.init_sigma_m, wf);
+    get(f, "position_diffusion_m_per_sqrt_s", p.position_diffusion_m_per_sqrt_s, wf);
+    get(f, "velocity_sigma_mps", p.velocity_sigma_mps, wf);
+    get(f, "unknown_velocity_sigma_mps", p.unknown_velocity_sigma_mps, wf);
+    get(f, "velocity_window_s", p.velocity_window_s, wf);
+    get(f, "min_velocity_baseline_s", p.min_velocity_baseline_s, wf);
+    get(f, "max_speed_mps", p.max_speed_mps, wf);
+    get(f, "resample_ess_fraction", p.resample_ess_fraction, wf);
+    get(f, "outlier_probability", p.outlier_probability, wf);
+    get(f, "outlier_extent_m", p.outlier_extent_m, wf);
+  }
+}
+
+void applyPcrlb(const YAML::Node& n, PcrlbConfig& c, const std::string& w) {
+  checkKeys(n, w, {"accel_psd_m2_s3", "prior_position_sigma_m", "prior_velocity_sigma_mps"});
+  get(n, "accel_psd_m2_s3", c.accel_psd_m2_s3, w);
+  get(n, "prior_position_sigma_m", c.prior_position_sigma_m, w);
+  get(n, "prior_velocity_sigma_mps", c.prior_velocity_sigma_mps, w);
+}
+
+/** Apply a `defaults`/`overrides` map (sections mission, acoustics, ...). */
+void applySections(const YAML::Node& n, MissionConfig& c, YAML::Node& planner, const std::string& w) {
+  if (!n) return;
+  checkKeys(n, w, {"mission", "acoustics", "channel", "tracker", "pcrlb", "planner"});
+  applyMission(n["mission"], c, w + ".mission");
+  applyAcoustics(n["acoustics"], c.acoustics, w + ".acoustics");
+  applyChannel(n["channel"], c.channel, w + ".channel");
+  applyTracker(n["tracker"], c.tracker, w + ".tracker");
+  applyPcrlb(n["pcrlb"], c.pcrlb, w + ".pcrlb");
+  if (n["planner"]) {
+    if (!n["planner"].IsMap()) fail(w + ".planner", "expected a map");
+    for (const auto& kv : n["planner"]) planner[kv.first.as<std::string>()] = YAML::Clone(kv.second);
+  }
+}
+
+YAML::Node loadFile(const std::string& path) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::invalid_argument("cannot open YAML file '" + path + "'");
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument("malformed YAML in '" + path + "': " + e.what());
+  }
+}
+
+std::string dirOf(const std::string& path) {
+  const auto p = path.find_last_of('/');
+  return p == std::string::npos ? std::string(".") : path.substr(0, p);
+}
+
+}  // namespace
+
+Solution solutionFromString(const std::string& s) {
+  if (s == "lbl") return Solution::kLbl;
+  if (s == "uuv") return Solution::kUuv;
+  throw std::invalid_argument("unknown solution '" + s + "' (expected lbl | uuv)");
+}
+
+std::string toString(Solution s) { return s == Solution::kLbl ? "lbl" : "uuv"; }
+
+void MissionConfig::validate() const {
+  const std::string w = "trial " + std::to_string(trial_id);
+  acoustics.validate();
+  channel.validate();
+  tracker.validate();
+  pcrlb.validate();
+  trajectory.validate();
+  if (!(target_speed_mps > 0.0)) fail(w, "target_speed must be > 0");
+  if (!(uuv_speed_mps >= 0.0)) fail(w, "uuv_speed must be >= 0");
+  if (sensor_positions.empty()) fail(w, "no sensor (beacon/UUV) positions");
+  for (const auto& p : sensor_positions) {
+    if (!p.allFinite()) fail(w, "sensor position not finite");
+  }
+  if (lead_index < 0 || lead_index >= static_cast<int>(sensor_positions.size()))
+    fail(w, "lead_index " + std::to_string(lead_index) + " out of range");
+  if (!(ping_period_s > 0.0)) fail(w, "ping_period_s must be > 0");
+  if (!(first_ping_s >= 0.0)) fail(w, "first_ping_s must be >= 0");
+  if (!(max_duration_s > 0.0)) fail(w, "max_duration_s must be > 0");
+  if (!(sample_period_s > 0.0)) fail(w, "sample_period_s must be > 0");
+  if (!(planning_period_s > 0.0)) fail(w, "planning_period_s must be > 0");
+  if (!(waypoint_acceptance_m > 0.0)) fail(w, "waypoint_acceptance_m must be > 0");
+  if (detection_dof < 1) fail(w, "detection_dof must be >= 1");
+  if (!(detection_prior > 0.0 && detection_prior < 1.0)) fail(w, "detection_prior must be in (0, 1)");
+  boundary.validate(w + " boundary");
+}
+
+MissionConfig TrialSpec::forSolution(Solution s) const {
+  MissionConfig c = base;
+  c.solution = s;
+  if (s == Solution::kLbl || !(c.uuv_speed_mps > 0.0)) {
+    c.policy = "stationary";
+    if (s == Solution::kLbl) c.uuv_speed_mps = 0.0;
+  }
+  return c;
+}
+
+const TrialSpec& TrialSet::byId(int id) const {
+  for (const auto& t : trials) {
+    if (t.id == id) return t;
+  }
+  throw std::out_of_range("trial " + std::to_string(id) + " not defined in '" + trials_file + "'");
+}
+
+std::string defaultConfigDir() {
+#ifdef TP_CONFIG_DIR
+  return TP_CONFIG_DIR;
+#else
+  return "config/tracking";
+#endif
+}
+
+TrialSet loadTrials(const std::string& trials_file) {
+  TrialSet set;
+  set.trials_file = trials_file;
+  const YAML::Node root = loadFile(trials_file);
+  if (!root.IsMap()) fail(trials_file, "expected a map with `world` and `trials`");
+  checkKeys(root, trials_file, {"world", "trials", "base", "overrides", "environment_overrides"});
+  // `base: other.yaml` imports that file's world and trials; `overrides` (top level) applies
+  // to every trial (e.g. a sensitivity variant of the whole table).
+  if (root["base"]) {
+    std::string base = root["base"].as<std::string>();
+    if (base.empty() || base[0] != '/') base = dirOf(trials_file) + "/" + base;
+    if (base == trials_file) fail(trials_file, "`base` refers to itself");
+    TrialSet b = loadTrials(base);
+    if (root["trials"] || root["world"]) fail(trials_file, "`base` cannot be combined with `world`/`trials`");
+    const YAML::Node env_over = root["environment_overrides"];
+    if (env_over && !env_over.IsMap()) fail(trials_file + ": environment_overrides", "expected a map");
+    if (root["overrides"] || env_over) {
+      for (auto& t : b.trials) {
+        if (env_over && env_over[t.environment_name]) {
+          applyAcoustics(env_over[t.environment_name], t.base.acoustics,
+                         trials_file + ": environment_overrides." + t.environment_name);
+        }
+        YAML::Node planner = YAML::Load(t.base.planner_yaml);
+        if (!planner.IsMap()) planner = YAML::Node(YAML::NodeType::Map);
+        applySections(root["overrides"], t.base, planner, trials_file + ": overrides");
+        YAML::Emitter em;
+        em << planner;
+        t.base.planner_yaml = em.c_str();
+        try {
+          t.base.validate();
+        } catch (const std::invalid_argument& e) {
+          fail(trials_file + ": overrides (trial " + std::to_string(t.id) + ")", e.what());
+        }
+      }
+    }
+    b.trials_file = trials_file;
+    return b;
+  }
+  if (!root["world"]) fail(trials_file, "missing `world`");
+  std::string world = root["world"].as<std::string>();
+  if (world.empty() || world[0] != '/') world = dirOf(trials_file) + "/" + world;
+  set.world_file = world;
+  const YAML::Node w = loadFile(world);
+  checkKeys(w, world, {"boundary", "defaults", "configurations", "trajectories", "environments"});
+
+  MissionConfig defaults;
+  YAML::Node planner_defaults(YAML::NodeType::Map);
+  defaults.boundary.vertices = points(w["boundary"], world + ": boundary");
+  applySections(w["defaults"], defaults, planner_defaults, world + ": defaults");
+
+  const YAML::Node trials = root["trials"];
+  if (!trials || !trials.IsSequence()) fail(trials_file, "`trials` must be a list");
+  std::set<int> ids;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    const YAML::Node t = trials[i];
+    std::string where = trials_file + ": trials[" + std::to_string(i) + "]";
+    checkKeys(t, where, {"id", "configuration", "trajectory", "environment", "target_speed_kn",
+                         "uuv_speed_kn", "description", "thesis", "overrides"});
+    TrialSpec spec;
+    if (!t["id"]) fail(where, "missing `id`");
+    get(t, "id", spec.id, where);
+    where += " (id " + std::to_string(spec.id) + ")";
+    if (!ids.insert(spec.id).second) fail(where, "duplicate id");
+    for (const char* k : {"configuration", "trajectory", "environment", "target_speed_kn", "uuv_speed_kn"}) {
+      if (!t[k]) fail(where, std::string("missing `") + k + "`");
+    }
+    get(t, "configuration", spec.configuration_name, where);
+    get(t, "trajectory", spec.trajectory_name, where);
+    get(t, "environment", spec.environment_name, where);
+    get(t, "target_speed_kn", spec.target_speed_kn, where);
+    get(t, "uuv_speed_kn", spec.uuv_speed_kn, where);
+    MissionConfig c = defaults;
+    YAML::Node planner = YAML::Clone(planner_defaults);
+    c.trial_id = spec.id;
+    get(t, "description", c.description, where);
+    const YAML::Node conf = w["configurations"][spec.configuration_name];
+    if (!conf) fail(where, "unknown configuration '" + spec.configuration_name + "'");
+    c.sensor_positions = points(conf, world + ": configurations." + spec.configuration_name);
+    const YAML::Node traj = w["trajectories"][spec.trajectory_name];
+    if (!traj) fail(where, "unknown trajectory '" + spec.trajectory_name + "'");
+    {
+      const std::string wt = world + ": trajectories." + spec.trajectory_name;
+      checkKeys(traj, wt, {"start", "initial_heading_deg", "change_x_m", "heading_change_deg", "end_x_m"});
+      c.trajectory.name = spec.trajectory_name;
+      getVec2(traj, "start", c.trajectory.start, wt);
+      get(traj, "initial_heading_deg", c.trajectory.initial_heading_deg, wt);
+      get(traj, "change_x_m", c.trajectory.change_x_m, wt);
+      get(traj, "heading_change_deg", c.trajectory.heading_change_deg, wt);
+      get(traj, "end_x_m", c.trajectory.end_x_m, wt);
+    }
+    const YAML::Node env = w["environments"][spec.environment_name];
+    if (!env) fail(where, "unknown environment '" + spec.environment_name + "'");
+    applyAcoustics(env, c.acoustics, world + ": environments." + spec.environment_name);
+    if (t["thesis"]) {
+      const std::string wt = where + ".thesis";
+      checkKeys(t["thesis"], wt, {"lbl_rmse_m", "uuv_rmse_m", "one_way_snr_6km_db"});
+      get(t["thesis"], "lbl_rmse_m", spec.thesis.lbl_rmse_m, wt);
+      get(t["thesis"], "uuv_rmse_m", spec.thesis.uuv_rmse_m, wt);
+      get(t["thesis"], "one_way_snr_6km_db", spec.thesis.one_way_snr_6km_db, wt);
+    }
+    applySections(root["overrides"], c, planner, trials_file + ": overrides");
+    applySections(t["overrides"], c, planner, where + ".overrides");
+    if (!(spec.target_speed_kn > 0.0)) fail(where, "target_speed_kn must be > 0");
+    if (!(spec.uuv_speed_kn >= 0.0)) fail(where, "uuv_speed_kn must be >= 0");
+    c.target_speed_mps = spec.target_speed_kn * kKnotMps;
+    c.uuv_speed_mps = spec.uuv_speed_kn * kKnotMps;
+    YAML::Emitter em;
+    em << planner;
+    c.planner_yaml = em.c_str();
+    try {
+      c.validate();
+    } catch (const std::invalid_argument& e) {
+      fail(where, e.what());
+    }
+    spec.base = c;
+    set.trials.push_back(spec);
+  }
+  return set;
+}
+
+}  // namespace tracking_planner

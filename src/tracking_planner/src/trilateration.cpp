@@ -1,0 +1,128 @@
+#include "tracking_planner/trilateration.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace tracking_planner {
+
+void TrilaterationOptions::validate() const {
+  if (!(sigma_m > 0.0) || !std::isfinite(sigma_m))
+    throw std::invalid_argument("trilateration: sigma_m must be finite and > 0");
+  if (!(max_gdop > 0.0)) throw std::invalid_argument("trilateration: max_gdop must be > 0");
+  if (!(min_condition >= 0.0 && min_condition < 1.0))
+    throw std::invalid_argument("trilateration: min_condition must be in [0, 1)");
+  if (max_iterations < 1) throw std::invalid_argument("trilateration: max_iterations must be >= 1");
+  if (!(tolerance_m > 0.0)) throw std::invalid_argument("trilateration: tolerance_m must be > 0");
+}
+
+TrilaterationResult trilaterate(const std::vector<Eigen::Vector2d>& anchors,
+                                const std::vector<double>& ranges,
+                                const TrilaterationOptions& options) {
+  options.validate();
+  if (anchors.size() != ranges.size()) {
+    std::ostringstream os;
+    os << "trilateration: " << anchors.size() << " anchors but " << ranges.size() << " ranges";
+    throw std::invalid_argument(os.str());
+  }
+  for (std::size_t i = 0; i < anchors.size(); ++i) {
+    if (!anchors[i].allFinite()) {
+      throw std::invalid_argument("trilateration: anchor " + std::to_string(i) + " is not finite");
+    }
+    if (!std::isfinite(ranges[i]) || ranges[i] < 0.0) {
+      throw std::invalid_argument("trilateration: range " + std::to_string(i) +
+                                  " must be finite and >= 0, got " + std::to_string(ranges[i]));
+    }
+  }
+  TrilaterationResult res;
+  const int n = static_cast<int>(anchors.size());
+  if (n < 3) {
+    res.status = TrilaterationStatus::kInsufficientData;
+    res.message = "need >= 3 ranges, got " + std::to_string(n);
+    return res;
+  }
+
+  // Geometry: singular values of the centred anchor matrix (collinear -> second one ~ 0).
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const auto& a : anchors) centroid += a;
+  centroid /= n;
+  Eigen::MatrixXd c(n, 2);
+  for (int i = 0; i < n; ++i) c.row(i) = (anchors[i] - centroid).transpose();
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd_geom(c);
+  const Eigen::Vector2d sv = svd_geom.singularValues();
+  if (sv(0) <= 1e-9 || sv(1) / sv(0) < options.min_condition) {
+    res.status = TrilaterationStatus::kDegenerate;
+    res.message = "anchors are collinear or coincident (singular value ratio " +
+                  std::to_string(sv(0) > 0 ? sv(1) / sv(0) : 0.0) + ")";
+    // Minimum-norm linear solution as a best effort; mirror ambiguity is not resolved.
+  }
+
+  // Linear initial guess: 2 (a_i - a_0)^T x = r_0^2 - r_i^2 + |a_i|^2 - |a_0|^2.
+  Eigen::MatrixXd a(n - 1, 2);
+  Eigen::VectorXd b(n - 1);
+  for (int i = 1; i < n; ++i) {
+    a.row(i - 1) = 2.0 * (anchors[i] - anchors[0]).transpose();
+    b(i - 1) = ranges[0] * ranges[0] - ranges[i] * ranges[i] + anchors[i].squaredNorm() -
+               anchors[0].squaredNorm();
+  }
+  Eigen::Vector2d x = a.completeOrthogonalDecomposition().solve(b);
+  if (!x.allFinite()) x = centroid;
+  if (res.status == TrilaterationStatus::kDegenerate) {
+    res.position = x;
+    return res;
+  }
+
+  // Gauss-Newton on r_i - |x - a_i|.
+  Eigen::MatrixXd j(n, 2);
+  Eigen::VectorXd r(n);
+  int it = 0;
+  for (; it < options.max_iterations; ++it) {
+    for (int i = 0; i < n; ++i) {
+      Eigen::Vector2d d = x - anchors[i];
+      double dist = d.norm();
+      if (dist < 1e-9) {
+        d = Eigen::Vector2d(1e-9, 0.0);
+        dist = 1e-9;
+      }
+      j.row(i) = (d / dist).transpose();
+      r(i) = ranges[i] - dist;
+    }
+    const Eigen::Vector2d step = (j.transpose() * j).ldlt().solve(j.transpose() * r);
+    if (!step.allFinite()) break;
+    x += step;
+    if (step.norm() < options.tolerance_m) {
+      ++it;
+      break;
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector2d d = x - anchors[i];
+    const double dist = std::max(d.norm(), 1e-9);
+    j.row(i) = (d / dist).transpose();
+    r(i) = ranges[i] - dist;
+  }
+  const Eigen::Matrix2d jtj = j.transpose() * j;
+  res.iterations = it;
+  res.position = x;
+  res.residual_rms_m = std::sqrt(r.squaredNorm() / n);
+  const double det = jtj.determinant();
+  if (!(std::abs(det) > 1e-12)) {
+    res.status = TrilaterationStatus::kDegenerate;
+    res.message = "singular range geometry at the solution";
+    return res;
+  }
+  const Eigen::Matrix2d inv = jtj.inverse();
+  res.gdop = std::sqrt(inv.trace());
+  res.covariance = options.sigma_m * options.sigma_m * inv;
+  if (!(res.gdop <= options.max_gdop)) {
+    res.status = TrilaterationStatus::kDegenerate;
+    res.message = "GDOP " + std::to_string(res.gdop) + " above max_gdop " +
+                  std::to_string(options.max_gdop);
+    return res;
+  }
+  res.status = TrilaterationStatus::kOk;
+  return res;
+}
+
+}  // namespace tracking_planner

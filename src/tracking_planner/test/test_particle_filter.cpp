@@ -1,0 +1,126 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "tracking_planner/particle_filter.h"
+#include "tracking_planner/trilateration.h"
+
+using namespace tracking_planner;
+using Eigen::Vector2d;
+
+namespace {
+
+/** Track a constant-velocity target from 3 noisy ranges every `period` s; returns final error. */
+double runConstantVelocity(bool use_ranges, std::uint64_t seed, double* speed_err = nullptr,
+                           double* heading_err = nullptr) {
+  const std::vector<Vector2d> anchors{{0, 0}, {0, 2000}, {1500, 1000}};
+  const Vector2d v(1.2, 0.5);
+  const Vector2d p0(200, 800);
+  ParticleFilterConfig cfg;
+  ParticleFilter pf(cfg, seed);
+  std::mt19937_64 rng(seed + 100);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const double period = 5.0;
+  for (int k = 1; k <= 120; ++k) {
+    const double t = k * period;
+    const Vector2d truth = p0 + v * t;
+    std::vector<double> r;
+    std::vector<RangeObservation> obs;
+    for (const auto& a : anchors) {
+      r.push_back((truth - a).norm() + n01(rng));
+      obs.push_back({a, r.back(), 1.0});
+    }
+    if (!pf.initialized()) {
+      const auto fix = trilaterate(anchors, r);
+      pf.initialize(fix.position, cfg.init_sigma_m, t);
+      continue;
+    }
+    pf.predictTo(t);
+    if (use_ranges) {
+      pf.updateRanges(obs);
+    } else {
+      const auto fix = trilaterate(anchors, r);
+      EXPECT_TRUE(fix.ok());
+      pf.updatePosition(fix.position, fix.covariance);
+    }
+  }
+  const TrackerState s = pf.state();
+  if (speed_err) *speed_err = std::abs(s.speed_mps - v.norm());
+  if (heading_err) *heading_err = std::abs(s.heading_rad - std::atan2(v.y(), v.x()));
+  return (s.position - (p0 + v * 600.0)).norm();
+}
+
+}  // namespace
+
+TEST(ParticleFilter, ConvergesOnConstantVelocityTargetTrilateration) {
+  double se = 0, he = 0;
+  const double e = runConstantVelocity(false, 1, &se, &he);
+  EXPECT_LT(e, 5.0);
+  EXPECT_LT(se, 0.1);
+  EXPECT_LT(he, 0.1);
+}
+
+TEST(ParticleFilter, ConvergesOnConstantVelocityTargetRangeLikelihood) {
+  double se = 0, he = 0;
+  const double e = runConstantVelocity(true, 2, &se, &he);
+  EXPECT_LT(e, 5.0);
+  EXPECT_LT(se, 0.1);
+  EXPECT_LT(he, 0.1);
+}
+
+TEST(ParticleFilter, SameSeedSameRun) {
+  EXPECT_EQ(runConstantVelocity(true, 7), runConstantVelocity(true, 7));
+  EXPECT_NE(runConstantVelocity(true, 7), runConstantVelocity(true, 8));
+}
+
+TEST(ParticleFilter, PredictionFollowsRunningAverageVelocity) {
+  ParticleFilterConfig cfg;
+  ParticleFilter pf(cfg, 5);
+  pf.initialize(Vector2d(0, 0), 1.0, 0.0);
+  // Fixes moving at 2 m/s along +y: the running average must pick up v = (0, 2).
+  for (int k = 1; k <= 20; ++k) {
+    pf.predictTo(k * 5.0);
+    pf.updatePosition(Vector2d(0, 2.0 * 5.0 * k), Eigen::Matrix2d::Identity());
+  }
+  const TrackerState s = pf.state();
+  EXPECT_NEAR(s.speed_mps, 2.0, 0.2);
+  EXPECT_NEAR(s.heading_rad, M_PI / 2, 0.05);
+  const Vector2d m = pf.mean();
+  const Vector2d p = pf.predictMean(10.0);
+  EXPECT_NEAR((p - m - s.velocity * 10.0).norm(), 0.0, 1e-9);
+  // Eqs. 5.1-5.2: the cloud moves by v-hat dt; zero-mean diffusion (1 m/sqrt(s), N = 1000)
+  // moves the mean by only ~0.06 m (1 sigma) beyond that.
+  pf.predictTo(pf.time() + 3.0);
+  EXPECT_NEAR((pf.mean() - m - s.velocity * 3.0).norm(), 0.0, 0.3);
+  const auto pp = pf.predictParticles(4.0);
+  for (std::size_t i = 0; i < pp.size(); ++i) {
+    EXPECT_NEAR((pp[i] - pf.particles()[i] - s.velocity * 4.0).norm(), 0.0, 1e-9);
+  }
+}
+
+TEST(ParticleFilter, WeightedMeanAndSystematicResampling) {
+  ParticleFilterConfig cfg;
+  cfg.num_particles = 2000;
+  cfg.outlier_probability = 0.0;
+  ParticleFilter pf(cfg, 9);
+  pf.initialize(Vector2d(0, 0), 50.0, 0.0);
+  // Gaussian prior N(0, 50^2) x Gaussian fix N(z, 10^2): posterior mean z * 2500 / 2600.
+  const Vector2d z(30, -20);
+  pf.updatePosition(z, 100.0 * Eigen::Matrix2d::Identity());
+  const Vector2d expect = z * 2500.0 / 2600.0;
+  EXPECT_NEAR((pf.mean() - expect).norm(), 0.0, 1.5);
+  // Resampled (ess fraction 1): equal weights afterwards.
+  for (double w : pf.weights()) EXPECT_DOUBLE_EQ(w, 1.0 / 2000);
+  EXPECT_NEAR(pf.state().position_covariance(0, 0), 2500.0 * 100.0 / 2600.0, 15.0);
+}
+
+TEST(ParticleFilter, RejectsBadInput) {
+  ParticleFilterConfig bad;
+  bad.num_particles = 0;
+  EXPECT_THROW(ParticleFilter(bad, 1), std::invalid_argument);
+  ParticleFilter pf(ParticleFilterConfig(), 1);
+  pf.initialize(Vector2d(0, 0), 1.0, 10.0);
+  EXPECT_THROW(pf.predictTo(5.0), std::invalid_argument);
+  EXPECT_THROW(pf.updatePosition(Vector2d(0, 0), -Eigen::Matrix2d::Identity()), std::invalid_argument);
+}
