@@ -17,6 +17,13 @@
 #     overrides        optional: any `defaults` section of the world file (mission,
 #                      acoustics, channel, tracker, pcrlb, planner) with the keys to change,
 #                      e.g. overrides: {tracker: {mode: ranges}, mission: {ping_period_s: 5}}
+#   Fault trials (issue #7, beyond the thesis; not in Tables 5.4/5.5):
+#     38  trial 1 with UUV 3 (index 2) lost at t = 2000 s: from then on it stops where it is and
+#         pings no more; the planner goes on with UUVs 1-2 and the tracker expects 2 reports per
+#         cycle. mission keys: lost_sensor (0-based index, -1 = none, not the lead) and lost_at_s.
+#         A 2-UUV team never gets a trilateration fix (3 ranges needed), so this trial uses
+#         tracker: {mode: ranges} (each range's likelihood is fused).
+#     39  trial 1 in ranges mode without the loss: the fair 3-UUV comparison for trial 38.
 #   An own file may define new trials the same way (and point `world:` to this directory's
 #   bedford_basin.yaml or to an own world).
 world: bedford_basin.yaml
@@ -135,3 +142,10 @@ trials:
   - {id: 37, configuration: "2", trajectory: T3, environment: cylindrical_110, target_speed_kn: 4, uuv_speed_kn: 2,
      description: "Table 5.5 trial 37",
      thesis: {lbl_rmse_m: 241.4, uuv_rmse_m: 97.1, one_way_snr_6km_db: -1.3}}
+  # Fault trials (see the header): 38 = trial 1, UUV 3 lost at 2000 s; 39 = trial 1, same mode, no loss.
+  - {id: 38, configuration: "1", trajectory: T1, environment: spherical_55, target_speed_kn: 2, uuv_speed_kn: 2,
+     description: "fault: trial 1, UUV 3 lost at 2000 s (ranges mode)",
+     overrides: {tracker: {mode: ranges}, mission: {lost_sensor: 2, lost_at_s: 2000}}}
+  - {id: 39, configuration: "1", trajectory: T1, environment: spherical_55, target_speed_kn: 2, uuv_speed_kn: 2,
+     description: "fault reference: trial 1, ranges mode, no loss",
+     overrides: {tracker: {mode: ranges}}}

@@ -1,4 +1,4 @@
-# Variant of trials.yaml (same 38 trials): the particle filter fuses the range likelihoods
+# Variant of trials.yaml (same trials 0-39): the particle filter fuses the range likelihoods
 # directly (tracker.mode: ranges), so one or two delivered ranges also update the estimate,
 # instead of the thesis's trilateration of three ranges.
 #   rosrun tracking_planner tracking_trials --all --trials-file <this file>

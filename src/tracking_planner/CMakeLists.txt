@@ -100,6 +100,7 @@ if(benchmark_FOUND)
 endif()
 
 catkin_install_python(PROGRAMS scripts/plot_tracking.py scripts/make_tracking_results.py
+  scripts/make_tracking_collab_results.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS tracking_planner_core tracking_trials acoustic_channel_node
@@ -109,7 +110,7 @@ install(TARGETS tracking_planner_core tracking_trials acoustic_channel_node
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(t test_acoustics test_trilateration test_particle_filter test_mission)
+  foreach(t test_acoustics test_trilateration test_particle_filter test_mission test_fault_trial)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_compile_options(${t} PRIVATE ${TP_WARN})
     target_link_libraries(${t} tracking_planner_core gtest_main)

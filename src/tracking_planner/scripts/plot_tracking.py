@@ -3,7 +3,7 @@
 estimate(s) in the plane (left) and the estimate error against time with the PCRLB (right).
 
   plot_tracking.py --runs DIR/runs --trials 1,2,3,7,8,9 --seed 1 --out fig.png
-         [--solutions lbl,uuv] [--title TEXT]
+         [--solutions lbl,uuv] [--title TEXT] [--dpi 110]
 """
 import argparse
 import csv
@@ -30,6 +30,7 @@ def main():
     ap.add_argument("--solutions", default="lbl,uuv")
     ap.add_argument("--out", required=True)
     ap.add_argument("--title", default="")
+    ap.add_argument("--dpi", type=int, default=110)
     a = ap.parse_args()
     trials = [int(t) for t in a.trials.split(",")]
     sols = a.solutions.split(",")
@@ -74,7 +75,7 @@ def main():
     if a.title:
         fig.suptitle(a.title)
     fig.tight_layout()
-    fig.savefig(a.out, dpi=110)
+    fig.savefig(a.out, dpi=a.dpi)
     print("wrote", a.out)
 
 

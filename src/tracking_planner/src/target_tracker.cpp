@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace tracking_planner {
 
@@ -42,6 +43,11 @@ void TargetTracker::reset(double t0_s) {
   has_pending_reinit_ = false;
   pending_.clear();
   stats_ = TrackerStats();
+}
+
+void TargetTracker::setExpectedReports(int n) {
+  if (n < 1) throw std::invalid_argument("tracker: expected_reports must be >= 1, got " + std::to_string(n));
+  config_.expected_reports = n;
 }
 
 void TargetTracker::addReport(const RangeReport& r) {

@@ -42,6 +42,7 @@ TrackingMission::TrackingMission(const MissionConfig& config, std::uint64_t seed
   duration_ = std::min(config_.max_duration_s, target_.endTime());
   pos_ = config_.sensor_positions;
   heading_.assign(pos_.size(), 0.0);
+  active_.assign(pos_.size(), true);
   plan_.assign(pos_.size(), {});
   next_ping_ = config_.first_ping_s;
   next_plan_ = 0.0;
@@ -49,15 +50,50 @@ TrackingMission::TrackingMission(const MissionConfig& config, std::uint64_t seed
   tracker_.reset(0.0);
   tracker_.setSensorModel(&channel_);
   policy_->reset(derive(seed, 4));
+  applyLoss();
   doPlan();
   doSample();
 }
 
+std::vector<std::size_t> TrackingMission::activeSensors() const {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < active_.size(); ++i)
+    if (active_[i]) out.push_back(i);
+  return out;
+}
+
+void TrackingMission::applyLoss() {
+  if (loss_applied_ || config_.lost_sensor < 0 || t_ < config_.lost_at_s - 1e-9) return;
+  loss_applied_ = true;
+  const auto i = static_cast<std::size_t>(config_.lost_sensor);
+  active_[i] = false;
+  plan_[i].clear();
+  // Reports the lost UUV had not yet delivered to the lead are lost with it.
+  const int src = config_.lost_sensor;
+  const double t_loss = config_.lost_at_s;
+  in_flight_.erase(std::remove_if(in_flight_.begin(), in_flight_.end(),
+                                  [&](const RangeReport& r) {
+                                    return r.source == src && r.delivered_time_s > t_loss;
+                                  }),
+                   in_flight_.end());
+  for (auto& o : pings_) {
+    if (o.source == src && o.delivered && o.delivered_time_s > t_loss) o.delivered = false;
+  }
+  tracker_.setExpectedReports(std::max(1, tracker_.config().expected_reports - 1));
+}
+
 void TrackingMission::advanceWorld(double t_next) {
+  // A loss inside (t_, t_next] is applied exactly at lost_at_s: move up to it, then stop.
+  if (!loss_applied_ && config_.lost_sensor >= 0 && t_next > config_.lost_at_s + 1e-9 &&
+      t_ < config_.lost_at_s) {
+    advanceWorld(config_.lost_at_s);
+    applyLoss();
+  }
   const double dt = t_next - t_;
   if (dt <= 0.0) return;
   if (config_.uuv_speed_mps > 0.0) {
     for (std::size_t i = 0; i < pos_.size(); ++i) {
+      if (!active_[i]) continue;
       double budget = config_.uuv_speed_mps * dt;
       auto& q = plan_[i];
       while (budget > 0.0 && !q.empty()) {
@@ -92,6 +128,7 @@ void TrackingMission::doPings() {
   const Eigen::Vector2d pt = target_.positionAt(t_);
   const double ht = target_.headingAt(t_);
   for (std::size_t i = 0; i < pos_.size(); ++i) {
+    if (!active_[i]) continue;
     const bool is_lead = static_cast<int>(i) == config_.lead_index;
     PingOutcome o = channel_.ping(static_cast<int>(i), pos_[i], t_, truth, lead, is_lead, channel_rng_);
     pings_.push_back(o);
@@ -118,27 +155,30 @@ void TrackingMission::doPings() {
 }
 
 void TrackingMission::doPlan() {
+  const std::vector<std::size_t> act = activeSensors();
   PlanningContext ctx;
   ctx.t_s = t_;
   ctx.target = tracker_.state();
   ctx.filter = &tracker_.filter();
-  ctx.uuv_positions = pos_;
-  ctx.uuv_headings_rad = heading_;
+  for (std::size_t i : act) {
+    ctx.uuv_positions.push_back(pos_[i]);
+    ctx.uuv_headings_rad.push_back(heading_[i]);
+  }
   ctx.uuv_speed_mps = config_.uuv_speed_mps;
   ctx.channel = &channel_;
   ctx.boundary = &config_.boundary;
   ctx.rng = &policy_rng_;
   auto p = policy_->plan(ctx);
   if (!p) return;
-  if (p->waypoints.size() != pos_.size())
+  if (p->waypoints.size() != act.size())
     throw std::invalid_argument("policy '" + policy_->name() + "' returned " +
                                 std::to_string(p->waypoints.size()) + " waypoint lists for " +
-                                std::to_string(pos_.size()) + " UUVs");
-  for (std::size_t i = 0; i < pos_.size(); ++i) {
-    for (const auto& w : p->waypoints[i]) {
+                                std::to_string(act.size()) + " active UUVs");
+  for (std::size_t j = 0; j < act.size(); ++j) {
+    for (const auto& w : p->waypoints[j]) {
       if (!w.allFinite()) throw std::invalid_argument("policy '" + policy_->name() + "' returned a non-finite waypoint");
     }
-    plan_[i].assign(p->waypoints[i].begin(), p->waypoints[i].end());
+    plan_[act[j]].assign(p->waypoints[j].begin(), p->waypoints[j].end());
   }
 }
 
@@ -170,6 +210,7 @@ void TrackingMission::step(double dt_s) {
     const double t_next = std::max(std::min(t_end, t_event), t_);
     advanceWorld(t_next);
     t_ = t_next;
+    applyLoss();
     // A bare step boundary is not an event: the tracker only moves at event times so the
     // result (and the RNG stream) does not depend on the caller's step size.
     if (t_ < t_event - kEps) continue;

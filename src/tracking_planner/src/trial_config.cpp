@@ -58,7 +58,7 @@ std::vector<Eigen::Vector2d> points(const YAML::Node& n, const std::string& wher
 void applyMission(const YAML::Node& n, MissionConfig& c, const std::string& w) {
   checkKeys(n, w, {"ping_period_s", "first_ping_s", "max_duration_s", "sample_period_s",
                    "planning_period_s", "waypoint_acceptance_m", "lead_index", "detection_dof",
-                   "detection_prior", "policy"});
+                   "detection_prior", "policy", "lost_sensor", "lost_at_s"});
   get(n, "ping_period_s", c.ping_period_s, w);
   get(n, "first_ping_s", c.first_ping_s, w);
   get(n, "max_duration_s", c.max_duration_s, w);
@@ -69,6 +69,8 @@ void applyMission(const YAML::Node& n, MissionConfig& c, const std::string& w) {
   get(n, "detection_dof", c.detection_dof, w);
   get(n, "detection_prior", c.detection_prior, w);
   get(n, "policy", c.policy, w);
+  get(n, "lost_sensor", c.lost_sensor, w);
+  get(n, "lost_at_s", c.lost_at_s, w);
 }
 
 void applyAcoustics(const YAML::Node& n, AcousticConfig& a, const std::string& w) {
@@ -214,6 +216,17 @@ void MissionConfig::validate() const {
   }
   if (lead_index < 0 || lead_index >= static_cast<int>(sensor_positions.size()))
     fail(w, "lead_index " + std::to_string(lead_index) + " out of range");
+  if (lost_sensor != -1) {
+    if (lost_sensor < 0 || lost_sensor >= static_cast<int>(sensor_positions.size()))
+      fail(w, "lost_sensor " + std::to_string(lost_sensor) + " out of range (-1 or 0.." +
+                  std::to_string(sensor_positions.size() - 1) + ")");
+    if (lost_sensor == lead_index)
+      fail(w, "lost_sensor " + std::to_string(lost_sensor) + " is the lead (lead_index): the lead cannot be lost");
+    if (!(lost_at_s >= 0.0) || std::isnan(lost_at_s)) fail(w, "lost_at_s must be >= 0");
+    if (tracker.mode == MeasurementMode::kTrilateration && sensor_positions.size() < 4)
+      fail(w, "lost_sensor with tracker.mode trilateration leaves fewer than 3 ranges per cycle "
+              "(no fix possible): use tracker: {mode: ranges}");
+  }
   if (!(ping_period_s > 0.0)) fail(w, "ping_period_s must be > 0");
   if (!(first_ping_s >= 0.0)) fail(w, "first_ping_s must be >= 0");
   if (!(max_duration_s > 0.0)) fail(w, "max_duration_s must be > 0");

@@ -60,7 +60,7 @@ TEST(World, PolygonContains) {
 }
 
 TEST_F(Fixture, TrialsFileDefinesTables54And55) {
-  ASSERT_EQ(set_->trials.size(), 38u);
+  ASSERT_EQ(set_->trials.size(), 40u);  // Tables 5.4/5.5 (0-37) + fault trials 38, 39
   const TrialSpec& t0 = set_->byId(0);
   EXPECT_EQ(t0.base.sensor_positions.size(), 3u);
   EXPECT_EQ(t0.base.sensor_positions[2], Vector2d(2000, 2000));

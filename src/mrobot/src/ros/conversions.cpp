@@ -102,4 +102,18 @@ CameraModel fromCameraInfo(const sensor_msgs::CameraInfo& i) {
   return c;
 }
 
+visualization_msgs::Marker makeMarker(const std::string& ns, int id, int type, const ros::Time& stamp) {
+  visualization_msgs::Marker m;
+  m.header.frame_id = "map";
+  m.header.stamp = stamp;
+  m.ns = ns;
+  m.id = id;
+  m.type = type;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.orientation.w = 1.0;
+  m.scale.x = m.scale.y = m.scale.z = 1.0;
+  m.color.a = 1.0;
+  return m;
+}
+
 }  // namespace mrobot

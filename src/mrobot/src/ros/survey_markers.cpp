@@ -8,20 +8,6 @@ namespace mrobot {
 
 namespace {
 
-visualization_msgs::Marker base(const std::string& ns, int id, int type, const ros::Time& stamp) {
-  visualization_msgs::Marker m;
-  m.header.frame_id = "map";
-  m.header.stamp = stamp;
-  m.ns = ns;
-  m.id = id;
-  m.type = type;
-  m.action = visualization_msgs::Marker::ADD;
-  m.pose.orientation.w = 1.0;
-  m.scale.x = m.scale.y = m.scale.z = 1.0;
-  m.color.a = 1.0;
-  return m;
-}
-
 void rgba(visualization_msgs::Marker* m, float r, float g, float b, float a = 1.0f) {
   m->color.r = r;
   m->color.g = g;
@@ -31,7 +17,7 @@ void rgba(visualization_msgs::Marker* m, float r, float g, float b, float a = 1.
 
 visualization_msgs::Marker circle(const std::string& ns, int id, const Vec2& c, double radius, double z,
                                   const ros::Time& stamp, float r, float g, float b) {
-  auto m = base(ns, id, visualization_msgs::Marker::LINE_STRIP, stamp);
+  auto m = makeMarker(ns, id, visualization_msgs::Marker::LINE_STRIP, stamp);
   m.scale.x = std::max(0.03, radius * 0.01);
   rgba(&m, r, g, b, 0.8f);
   for (int k = 0; k <= 72; ++k) {
@@ -48,7 +34,7 @@ visualization_msgs::Marker circle(const std::string& ns, int id, const Vec2& c, 
 /** Rounded rectangle at distance d around a footprint (the stand-off boundary). */
 visualization_msgs::Marker offsetFootprint(const std::string& ns, int id, const Footprint& fp, double d,
                                            const ros::Time& stamp) {
-  auto m = base(ns, id, visualization_msgs::Marker::LINE_STRIP, stamp);
+  auto m = makeMarker(ns, id, visualization_msgs::Marker::LINE_STRIP, stamp);
   m.scale.x = 0.04;
   rgba(&m, 1.0f, 0.5f, 0.0f, 0.9f);
   const double a = 0.5 * fp.length(), b = 0.5 * fp.width();
@@ -77,7 +63,7 @@ visualization_msgs::MarkerArray makeSurveyMarkers(const SurveyMission& mission, 
   const TargetRegion region = mission.targetRegion();
   // Target.
   if (region.has_footprint) {
-    auto t = base("target", 0, visualization_msgs::Marker::CUBE, stamp);
+    auto t = makeMarker("target", 0, visualization_msgs::Marker::CUBE, stamp);
     const Footprint& fp = region.footprint;
     t.pose.position.x = fp.centre().x();
     t.pose.position.y = fp.centre().y();
@@ -103,7 +89,7 @@ visualization_msgs::MarkerArray makeSurveyMarkers(const SurveyMission& mission, 
   int id = 0;
   for (const auto& v : vs) {
     if (!v.pose) continue;
-    auto s = base("vehicles", id, visualization_msgs::Marker::ARROW, stamp);
+    auto s = makeMarker("vehicles", id, visualization_msgs::Marker::ARROW, stamp);
     s.pose.position.x = v.pose->position.x();
     s.pose.position.y = v.pose->position.y();
     s.pose.position.z = v.pose->position.z();
@@ -112,7 +98,7 @@ visualization_msgs::MarkerArray makeSurveyMarkers(const SurveyMission& mission, 
     s.scale.y = s.scale.z = 0.25;
     rgba(&s, v.r, v.g, v.b);
     arr.markers.push_back(s);
-    auto txt = base("labels", id, visualization_msgs::Marker::TEXT_VIEW_FACING, stamp);
+    auto txt = makeMarker("labels", id, visualization_msgs::Marker::TEXT_VIEW_FACING, stamp);
     txt.pose.position = s.pose.position;
     txt.pose.position.z += 0.6;
     txt.scale.z = 0.4;
@@ -125,7 +111,7 @@ visualization_msgs::MarkerArray makeSurveyMarkers(const SurveyMission& mission, 
     ++id;
   }
   arr.markers.push_back(circle("cna_comms_range", 0, cna.command_ship, cna.comms_range_m, 0.0, stamp, 0.6f, 0.0f, 0.8f));
-  auto ship = base("command_ship", 0, visualization_msgs::Marker::CYLINDER, stamp);
+  auto ship = makeMarker("command_ship", 0, visualization_msgs::Marker::CYLINDER, stamp);
   ship.pose.position.x = cna.command_ship.x();
   ship.pose.position.y = cna.command_ship.y();
   ship.scale.x = ship.scale.y = 0.6;
@@ -139,7 +125,7 @@ visualization_msgs::MarkerArray makeSurveyMarkers(const SurveyMission& mission, 
   const auto& opts = mission.lastCnaOptions();
   if (!opts.empty() && in.usv) {
     const HeadingOption& best = CnaPlanner::choose(opts);
-    auto lines = base("cna_options", 0, visualization_msgs::Marker::LINE_LIST, stamp);
+    auto lines = makeMarker("cna_options", 0, visualization_msgs::Marker::LINE_LIST, stamp);
     lines.scale.x = 0.03;
     for (const auto& o : opts) {
       geometry_msgs::Point a, b;

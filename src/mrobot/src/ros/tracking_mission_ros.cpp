@@ -13,6 +13,7 @@
 #include <nav_msgs/Path.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "mrobot/ros/conversions.h"
 #include "tracking_planner/detection_model.h"
 #include "tracking_planner/multi_qlearning_policy.h"
 #include "tracking_planner/world.h"
@@ -26,19 +27,6 @@ geometry_msgs::Point point(const Eigen::Vector2d& p, double z = 0.0) {
   q.y = p.y();
   q.z = z;
   return q;
-}
-
-visualization_msgs::Marker marker(const std::string& ns, int id, int type, const ros::Time& now) {
-  visualization_msgs::Marker m;
-  m.header.frame_id = "map";
-  m.header.stamp = now;
-  m.ns = ns;
-  m.id = id;
-  m.type = type;
-  m.action = visualization_msgs::Marker::ADD;
-  m.pose.orientation.w = 1.0;
-  m.color.a = 1.0;
-  return m;
 }
 
 }  // namespace
@@ -374,7 +362,7 @@ void TrackingMissionRos::publishOutputs(const ros::Time& now, double t) {
 
 void TrackingMissionRos::publishMarkers(const ros::Time& now) {
   visualization_msgs::MarkerArray ma;
-  auto boundary = marker("boundary", 0, visualization_msgs::Marker::LINE_STRIP, now);
+  auto boundary = makeMarker("boundary", 0, visualization_msgs::Marker::LINE_STRIP, now);
   boundary.scale.x = 15.0;
   boundary.color.r = 0.9f, boundary.color.g = 0.9f, boundary.color.b = 0.9f;
   for (const auto& v : config_.boundary.vertices) boundary.points.push_back(point(v));
@@ -382,12 +370,12 @@ void TrackingMissionRos::publishMarkers(const ros::Time& now) {
   ma.markers.push_back(boundary);
   int id = 0;
   for (std::size_t i = 0; i < team_.size(); ++i) {
-    auto s = marker("team", id++, visualization_msgs::Marker::SPHERE, now);
+    auto s = makeMarker("team", id++, visualization_msgs::Marker::SPHERE, now);
     s.pose.position = point(team_[i].p);
     s.scale.x = s.scale.y = s.scale.z = 120.0;
     s.color.r = 0.4f, s.color.g = 0.7f, s.color.b = 1.0f;
     ma.markers.push_back(s);
-    auto label = marker("team_labels", id++, visualization_msgs::Marker::TEXT_VIEW_FACING, now);
+    auto label = makeMarker("team_labels", id++, visualization_msgs::Marker::TEXT_VIEW_FACING, now);
     label.pose.position = point(team_[i].p + Eigen::Vector2d(0.0, 180.0));
     label.scale.z = 160.0;
     label.color.r = label.color.g = label.color.b = 1.0f;
@@ -396,7 +384,7 @@ void TrackingMissionRos::publishMarkers(const ros::Time& now) {
   }
   const tracking_planner::TrackerState st = tracker_->state();
   if (st.initialized) {
-    auto est = marker("estimate", 0, visualization_msgs::Marker::SPHERE, now);
+    auto est = makeMarker("estimate", 0, visualization_msgs::Marker::SPHERE, now);
     est.pose.position = point(st.position);
     est.scale.x = est.scale.y = est.scale.z = 100.0;
     est.color.r = 1.0f, est.color.g = 0.85f, est.color.b = 0.1f;
@@ -407,7 +395,7 @@ void TrackingMissionRos::publishMarkers(const ros::Time& now) {
   if (last) {
     int g = 0;
     for (const auto& goal : last->goals.goals) {
-      auto m = marker("goals", g++, visualization_msgs::Marker::CYLINDER, now);
+      auto m = makeMarker("goals", g++, visualization_msgs::Marker::CYLINDER, now);
       m.pose.position = point(goal.position_m);
       m.scale.x = m.scale.y = 150.0;
       m.scale.z = 5.0;
@@ -416,7 +404,7 @@ void TrackingMissionRos::publishMarkers(const ros::Time& now) {
     }
     if (!last->payout_maps.empty()) {
       const auto& lm = last->payout_maps.back();
-      auto ring = marker("standoff", 0, visualization_msgs::Marker::LINE_STRIP, now);
+      auto ring = makeMarker("standoff", 0, visualization_msgs::Marker::LINE_STRIP, now);
       ring.scale.x = 8.0;
       ring.color.r = 1.0f, ring.color.g = 0.3f, ring.color.b = 0.3f;
       for (int k = 0; k <= 48; ++k) {

@@ -91,6 +91,12 @@ class TargetTracker {
   const ParticleFilter& filter() const { return filter_; }
   const TrackerStats& stats() const { return stats_; }
   const TrackerConfig& config() const { return config_; }
+  /**
+   * Change the number of reports that completes a ping cycle (e.g. after a sensor is lost,
+   * TrackingMission lowers it by one). Cycles already pending are judged by the new value.
+   * @throws std::invalid_argument if n < 1
+   */
+  void setExpectedReports(int n);
 
  private:
   void fuseCycle(int cycle, double t_fuse);

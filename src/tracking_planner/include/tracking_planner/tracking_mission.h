@@ -17,6 +17,10 @@
  * and modem deliveries at their exact times, tracker fusion when a ping cycle is complete,
  * policy calls every planning_period_s, samples every sample_period_s. Same seed -> identical
  * run (independent RNG streams for channel, tracker and policy are derived from it).
+ *
+ * Fault trial (MissionConfig::lost_sensor / lost_at_s): from lost_at_s on the lost UUV stops
+ * where it is, pings no more, the policy sees only the active UUVs (its lists are mapped back
+ * by index) and the tracker expects one report fewer per cycle.
  */
 
 #include <Eigen/Core>
@@ -86,6 +90,10 @@ class TrackingMission {
 
   Eigen::Vector2d targetPosition() const { return target_.positionAt(t_); }
   const std::vector<Eigen::Vector2d>& sensorPositions() const { return pos_; }
+  /** True if sensor i is active at the current time (false after its loss). */
+  bool sensorActive(std::size_t i) const { return i < active_.size() && active_[i]; }
+  /** Indices of the active sensors, in order (what the policy's lists refer to). */
+  std::vector<std::size_t> activeSensors() const;
   const TargetTracker& tracker() const { return tracker_; }
   const AcousticChannel& channel() const { return channel_; }
   const ScriptedTarget& target() const { return target_; }
@@ -101,6 +109,7 @@ class TrackingMission {
   void doPings();
   void doPlan();
   void doSample();
+  void applyLoss();
 
   MissionConfig config_;
   std::uint64_t seed_;
@@ -115,6 +124,8 @@ class TrackingMission {
   int cycle_ = 0;
   std::vector<Eigen::Vector2d> pos_;
   std::vector<double> heading_;
+  std::vector<bool> active_;
+  bool loss_applied_ = false;
   std::vector<std::deque<Eigen::Vector2d>> plan_;
   std::deque<RangeReport> in_flight_;  // sorted by delivered_time_s
   std::vector<PingOutcome> pings_;

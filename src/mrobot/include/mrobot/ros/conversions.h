@@ -6,6 +6,7 @@
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <sensor_msgs/CameraInfo.h>
+#include <visualization_msgs/Marker.h>
 
 #include "mrobot/camera_model.h"
 #include "mrobot/footprint.h"
@@ -22,6 +23,8 @@ mrobot_msgs::Waypoint toMsg(const Waypoint& w, const ros::Time& stamp, const std
 mrobot_msgs::TargetFootprint toMsg(const Footprint& fp, double height_m, double draft_m, const ros::Time& stamp);
 nav_msgs::Path toPath(const WaypointList& wps, const ros::Time& stamp, const std::string& frame = "map");
 sensor_msgs::CameraInfo toCameraInfo(const CameraModel& cam, const ros::Time& stamp, const std::string& frame);
+/** An ADD marker in `map` with identity orientation, unit scale and opaque colour alpha. */
+visualization_msgs::Marker makeMarker(const std::string& ns, int id, int type, const ros::Time& stamp);
 /** Pinhole intrinsics from a CameraInfo (K); @throws std::invalid_argument if unusable. */
 CameraModel fromCameraInfo(const sensor_msgs::CameraInfo& info);
 
