@@ -10,6 +10,15 @@ namespace search_planner
 {
 namespace cli
 {
+/// The value following flag argv[i] (advances i); throws std::invalid_argument naming the flag.
+inline std::string needValue(int& i, int argc, char** argv)
+{
+  const std::string flag = argv[i];
+  if (i + 1 >= argc)
+    throw std::invalid_argument(flag + ": missing value");
+  return argv[++i];
+}
+
 /// Parses a whole string as a finite double; throws std::invalid_argument naming the flag.
 inline double parseDouble(const std::string& flag, const std::string& s)
 {

@@ -35,13 +35,6 @@ void usage(std::ostream& os)
         "                 DIR/payout_vs_visits.csv and DIR/payout_vs_visits.png (python3 matplotlib)\n";
 }
 
-std::string need(int& i, int argc, char** argv)
-{
-  const std::string flag = argv[i];
-  if (i + 1 >= argc)
-    throw std::invalid_argument(flag + ": missing value");
-  return argv[++i];
-}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -56,19 +49,19 @@ int main(int argc, char** argv)
     {
       const std::string a = argv[i];
       if (a == "--snr")
-        snr = cli::parseDouble(a, need(i, argc, argv));
+        snr = cli::parseDouble(a, cli::needValue(i, argc, argv));
       else if (a == "--prior")
-        prior = cli::parseDouble(a, need(i, argc, argv));
+        prior = cli::parseDouble(a, cli::needValue(i, argc, argv));
       else if (a == "--passes")
-        passes = static_cast<int>(cli::parseInt(a, need(i, argc, argv), -1000000, 1000000));
+        passes = static_cast<int>(cli::parseInt(a, cli::needValue(i, argc, argv), -1000000, 1000000));
       else if (a == "--nu")
-        nu = cli::parseDouble(a, need(i, argc, argv));
+        nu = cli::parseDouble(a, cli::needValue(i, argc, argv));
       else if (a == "--format")
-        format = need(i, argc, argv);
+        format = cli::needValue(i, argc, argv);
       else if (a == "--snr-range")
-        range = need(i, argc, argv);
+        range = cli::needValue(i, argc, argv);
       else if (a == "--out")
-        out_dir = need(i, argc, argv);
+        out_dir = cli::needValue(i, argc, argv);
       else if (a == "--no-plot")
         plot = false;
       else if (a == "--help" || a == "-h")

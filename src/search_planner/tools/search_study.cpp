@@ -46,14 +46,6 @@ void usage(std::ostream& os)
         "  --config F  mission YAML overlaid on the defaults (config/search/search_defaults.yaml)\n";
 }
 
-std::string need(int& i, int argc, char** argv)
-{
-  const std::string flag = argv[i];
-  if (i + 1 >= argc)
-    throw std::invalid_argument(flag + ": missing value");
-  return argv[++i];
-}
-
 void progressBar(std::size_t done, std::size_t total)
 {
   const int width = 40;
@@ -78,25 +70,25 @@ int main(int argc, char** argv)
     {
       const std::string a = argv[i];
       if (a == "--study")
-        study = need(i, argc, argv);
+        study = cli::needValue(i, argc, argv);
       else if (a == "--out")
-        out = need(i, argc, argv);
+        out = cli::needValue(i, argc, argv);
       else if (a == "--seeds")
-        seeds = static_cast<int>(cli::parseInt(a, need(i, argc, argv), 1, 1000000));
+        seeds = static_cast<int>(cli::parseInt(a, cli::needValue(i, argc, argv), 1, 1000000));
       else if (a == "--env")
-        env = need(i, argc, argv);
+        env = cli::needValue(i, argc, argv);
       else if (a == "--planner")
-        planner = need(i, argc, argv);
+        planner = cli::needValue(i, argc, argv);
       else if (a == "--reward-gain")
-        gain = cli::parseDouble(a, need(i, argc, argv));
+        gain = cli::parseDouble(a, cli::needValue(i, argc, argv));
       else if (a == "--gamma")
-        gamma = cli::parseDouble(a, need(i, argc, argv));
+        gamma = cli::parseDouble(a, cli::needValue(i, argc, argv));
       else if (a == "--shard")
-        shard = need(i, argc, argv);
+        shard = cli::needValue(i, argc, argv);
       else if (a == "--threads")
-        threads = static_cast<int>(cli::parseInt(a, need(i, argc, argv), 1, 1024));
+        threads = static_cast<int>(cli::parseInt(a, cli::needValue(i, argc, argv), 1, 1024));
       else if (a == "--config")
-        config_file = need(i, argc, argv);
+        config_file = cli::needValue(i, argc, argv);
       else if (a == "--no-plots")
         plots = false;
       else if (a == "--help" || a == "-h")
