@@ -7,7 +7,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(catkin REQUIRED COMPONENTS roscpp mrobot_msgs nav_msgs visualization_msgs geometry_msgs std_msgs)
+find_package(catkin REQUIRED COMPONENTS roscpp mrobot_msgs nav_msgs visualization_msgs geometry_msgs std_msgs sensor_msgs)
 find_package(Boost REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -18,7 +18,7 @@ find_package(benchmark QUIET)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES search_planner_core
-  CATKIN_DEPENDS roscpp mrobot_msgs nav_msgs visualization_msgs geometry_msgs std_msgs
+  CATKIN_DEPENDS roscpp mrobot_msgs nav_msgs visualization_msgs geometry_msgs std_msgs sensor_msgs
   DEPENDS Boost
 )
 
@@ -71,6 +71,7 @@ if(benchmark_FOUND)
   add_executable(bench_replan bench/bench_replan.cpp)
   target_compile_options(bench_replan PRIVATE ${SP_WARN})
   target_link_libraries(bench_replan search_planner_core benchmark::benchmark)
+  install(TARGETS bench_payout bench_replan RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 # --- camera/apriltag (other helper) ---
@@ -79,7 +80,6 @@ endif()
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(apriltag REQUIRED)
 find_package(cv_bridge REQUIRED)
-find_package(sensor_msgs REQUIRED)
 
 add_library(search_planner_camera
   src/camera_seabed_renderer.cpp
@@ -95,7 +95,7 @@ target_link_libraries(search_planner_camera search_planner_core ${OpenCV_LIBS} a
 
 foreach(cam_node camera_seabed_sim_node apriltag_detector_node)
   add_executable(${cam_node} nodes/${cam_node}.cpp)
-  target_include_directories(${cam_node} SYSTEM PRIVATE ${cv_bridge_INCLUDE_DIRS} ${sensor_msgs_INCLUDE_DIRS})
+  target_include_directories(${cam_node} SYSTEM PRIVATE ${cv_bridge_INCLUDE_DIRS})
   target_compile_options(${cam_node} PRIVATE ${SP_WARN})
   target_link_libraries(${cam_node} search_planner_camera search_planner_core ${catkin_LIBRARIES} ${cv_bridge_LIBRARIES})
   add_dependencies(${cam_node} ${catkin_EXPORTED_TARGETS})
@@ -118,14 +118,12 @@ if(CATKIN_ENABLE_TESTING)
   endif()
   add_rostest_gtest(apriltag_node_io_test test/apriltag_detector_node.test test/apriltag_node_io_test.cpp)
   if(TARGET apriltag_node_io_test)
-    target_include_directories(apriltag_node_io_test SYSTEM PRIVATE ${sensor_msgs_INCLUDE_DIRS})
     target_compile_options(apriltag_node_io_test PRIVATE ${SP_WARN})
     target_link_libraries(apriltag_node_io_test ${catkin_LIBRARIES})
     add_dependencies(apriltag_node_io_test camera_seabed_sim_node apriltag_detector_node ${catkin_EXPORTED_TARGETS})
   endif()
   add_rostest_gtest(apriltag_trigger_io_test test/apriltag_detector_waypoints.test test/apriltag_trigger_io_test.cpp)
   if(TARGET apriltag_trigger_io_test)
-    target_include_directories(apriltag_trigger_io_test SYSTEM PRIVATE ${sensor_msgs_INCLUDE_DIRS})
     target_compile_options(apriltag_trigger_io_test PRIVATE ${SP_WARN})
     target_link_libraries(apriltag_trigger_io_test search_planner_camera ${catkin_LIBRARIES})
     add_dependencies(apriltag_trigger_io_test apriltag_detector_node ${catkin_EXPORTED_TARGETS})
@@ -145,7 +143,6 @@ install(TARGETS search_planner_core search_sensor_node payout_table search_study
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  find_package(rostest REQUIRED)
   catkin_add_gtest(test_information test/test_information.cpp)
   target_compile_options(test_information PRIVATE ${SP_WARN})
   target_link_libraries(test_information search_planner_core ${GTEST_MAIN_LIBRARIES})

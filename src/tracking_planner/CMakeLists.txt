@@ -70,6 +70,7 @@ if(benchmark_FOUND)
   add_executable(tracking_planner_bench bench/tracking_planner_bench.cpp)
   target_compile_options(tracking_planner_bench PRIVATE ${TP_WARN})
   target_link_libraries(tracking_planner_bench tracking_planner_core benchmark::benchmark)
+  install(TARGETS tracking_planner_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 # --- end planner (issue 7 helper) ---
 
