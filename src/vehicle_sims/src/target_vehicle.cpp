@@ -7,17 +7,6 @@
 
 namespace vehicle_sims {
 
-namespace {
-const TargetConfig& validated(const TargetConfig& c) {
-  c.validate();
-  return c;
-}
-Pose planar(Pose p) {
-  p.z = 0.0;
-  return p;
-}
-}  // namespace
-
 TargetVehicle::TargetVehicle(std::string name, const TargetConfig& config, const Pose& initial)
     : Vehicle(std::move(name), planar(initial), validated(config).acceptance_radius_m),
       cfg_(config),

@@ -7,13 +7,6 @@
 
 namespace vehicle_sims {
 
-namespace {
-const UavConfig& validated(const UavConfig& c) {
-  c.validate();
-  return c;
-}
-}  // namespace
-
 Uav::Uav(std::string name, const UavConfig& config, const Pose& initial)
     : Vehicle(std::move(name), initial, validated(config).acceptance_radius_m), cfg_(config) {
   checkPose(initial);

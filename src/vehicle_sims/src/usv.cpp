@@ -7,17 +7,6 @@
 
 namespace vehicle_sims {
 
-namespace {
-const UsvConfig& validated(const UsvConfig& c) {
-  c.validate();
-  return c;
-}
-Pose planar(Pose p) {
-  p.z = 0.0;
-  return p;
-}
-}  // namespace
-
 Usv::Usv(std::string name, const UsvConfig& config, const Pose& initial)
     : Vehicle(std::move(name), planar(initial), validated(config).acceptance_radius_m),
       cfg_(config),

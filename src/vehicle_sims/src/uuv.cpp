@@ -7,13 +7,6 @@
 
 namespace vehicle_sims {
 
-namespace {
-const UuvConfig& validated(const UuvConfig& c) {
-  c.validate();
-  return c;
-}
-}  // namespace
-
 Uuv::Uuv(std::string name, const UuvConfig& config, const Pose& initial, std::mt19937_64 rng)
     : Vehicle(std::move(name), initial, validated(config).acceptance_radius_m),
       cfg_(config),

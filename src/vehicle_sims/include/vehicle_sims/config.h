@@ -122,4 +122,12 @@ void requirePositive(double v, const std::string& field);
 /** Throws unless v is finite and >= 0. */
 void requireNonNegative(double v, const std::string& field);
 
+/** Validates a model config (throws std::invalid_argument naming the field) and returns it,
+ *  for use in a vehicle's member-initialiser list. */
+template <class Config>
+const Config& validated(const Config& c) {
+  c.validate();
+  return c;
+}
+
 }  // namespace vehicle_sims

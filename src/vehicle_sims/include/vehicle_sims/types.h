@@ -52,6 +52,12 @@ struct WaypointReached {
 constexpr double kPi = 3.14159265358979323846;
 
 /** Wrap an angle to (-pi, pi]. */
+/** The pose on the water plane (z = 0), for surface vehicles and the planar target. */
+inline Pose planar(Pose p) {
+  p.z = 0.0;
+  return p;
+}
+
 inline double wrapAngle(double a) {
   a = std::remainder(a, 2.0 * kPi);  // [-pi, pi]
   if (a <= -kPi) a += 2.0 * kPi;
