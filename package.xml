@@ -69,6 +69,7 @@
     <debian_depend>libopencv-dev</debian_depend>
     <debian_depend>libboost-all-dev</debian_depend>
     <debian_depend>libyaml-cpp-dev</debian_depend>
+    <debian_depend>libpcg-cpp-dev</debian_depend>
     <debian_depend>libgtest-dev</debian_depend>
     <debian_depend>libgmock-dev</debian_depend>
     <debian_depend>libbenchmark-dev</debian_depend>

@@ -17,6 +17,8 @@ libopencv-dev:
   debian: [libopencv-dev]
 nlopt:
   debian: [libnlopt-cxx-dev]
+pcg-cpp:
+  debian: [libpcg-cpp-dev]
 python3-matplotlib:
   debian: [python3-matplotlib]
 python3-yaml:

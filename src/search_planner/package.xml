@@ -17,6 +17,7 @@
   <depend>std_msgs</depend>
   <depend>boost</depend>
   <depend>nlopt</depend>
+  <depend>pcg-cpp</depend>
   <depend>yaml-cpp</depend>
   <!-- camera/apriltag sensor mode -->
   <depend>cv_bridge</depend>

@@ -1,6 +1,9 @@
 // Replanning latency (not a test): payout matrix + Q-learning plan of one segment (to
 // convergence for every goal) for the 64-cell grid, from mid-mission beliefs.
 //   rosrun search_planner bench_replan --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Every repetition times the same kReplans replans (mission seeds 0 .. kReplans-1): the
+// untimed set-up of a replan (a mission and its first segment) costs far more than a greedy
+// or boustrophedon replan, so a time-based iteration count would spend minutes on set-up.
 // "Time" is wall clock, "CPU" the benchmark thread's CPU time: on a shared machine the wall
 // clock also counts other programs' load, so CPU is the figure to compare.
 #include "search_planner/search_mission.h"
@@ -10,6 +13,8 @@
 using namespace search_planner;
 
 namespace {
+constexpr int kReplans = 200;
+
 // Mission state after the first segment (beliefs updated), ready for a replan.
 struct ReplanFixture {
   explicit ReplanFixture(const std::string& env, const std::string& planner) : table(std::make_shared<PayoutTable>()) {
@@ -49,7 +54,7 @@ void replan(benchmark::State& state, const std::string& env, const std::string& 
 // Every planner on the four thesis maps (the study's replans).
 #define SP_BENCH(NAME, ENV, PLANNER)                                             \
   static void BM_Replan_##NAME(benchmark::State& s) { replan(s, ENV, PLANNER); } \
-  BENCHMARK(BM_Replan_##NAME)->Unit(benchmark::kMillisecond)
+  BENCHMARK(BM_Replan_##NAME)->Unit(benchmark::kMillisecond)->Iterations(kReplans)
 SP_BENCH(qlearning_snr3, "snr3", "qlearning");
 SP_BENCH(qlearning_gradient, "gradient", "qlearning");
 SP_BENCH(qlearning_zoned, "zoned", "qlearning");

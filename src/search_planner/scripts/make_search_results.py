@@ -350,8 +350,7 @@ def main():
         L += SL
 
     # ---- replan speed and study wall time
-    benches = [os.path.join(a.study_dir, f) for f in ("bench_replan.csv", "bench_replan_baselines.csv")
-               if os.path.exists(os.path.join(a.study_dir, f))]
+    benches = [os.path.join(a.study_dir, f) for f in ("bench_replan.csv",) if os.path.exists(os.path.join(a.study_dir, f))]
     bench = benches[0] if benches else os.path.join(a.study_dir, "bench_replan.csv")
     walls = [r for f in ("study_wall.csv", "sweep_wall.csv") if os.path.exists(os.path.join(a.study_dir, f))
              for r in read(os.path.join(a.study_dir, f))]
@@ -374,16 +373,15 @@ def main():
             start = next(i for i, l in enumerate(lines) if l.startswith("name,"))
             rows += [r for r in csv.DictReader(lines[start:]) if r["name"].endswith("_median")]
         L.append("One replan = payout matrix from the updated beliefs + the planner's plan of one segment, 64 cells, "
-                 "from mid-mission beliefs (`bench_replan --benchmark_repetitions=5 --benchmark_report_aggregates_only=true "
-                 "--benchmark_out=docs/results/search/data/bench_replan.csv --benchmark_out_format=csv`; greedy and "
-                 "boustrophedon with `--benchmark_filter='greedy|boustrophedon' --benchmark_min_time=0.02` into "
-                 "bench_replan_baselines.csv). CPU = the "
+                 "from mid-mission beliefs; each repetition times the same 200 replans (`bench_replan "
+                 "--benchmark_repetitions=5 --benchmark_report_aggregates_only=true "
+                 "--benchmark_out=docs/results/search/data/bench_replan.csv --benchmark_out_format=csv`). CPU = the "
                  "benchmark thread's CPU time; wall includes the load of the shared 2-core machine. Goal: <= 5 ms.")
         L.append("")
+        about_before = os.path.join(a.study_dir, "bench_replan_before.txt")
         if before:
-            L.append("Before = the previous implementation (Algorithm 2 learning every goal to the 5,000-episode "
-                     "cap, see the fidelity page), built from the parent commit and run in the same session "
-                     "(`bench_replan_before.csv`).")
+            what = open(about_before).read().strip() if os.path.exists(about_before) else "an earlier build"
+            L.append("Before = %s, run with the same command in the same session (`bench_replan_before.csv`)." % what)
             L.append("")
         L.append("| benchmark | median CPU [ms] | median wall [ms] | looks per segment | <= 5 ms (CPU) |" +
                  (" before: median CPU [ms] |" if before else ""))
@@ -391,7 +389,7 @@ def main():
         for r in rows:
             unit = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[r["time_unit"]]
             cpu, wall = float(r["cpu_time"]) * unit, float(r["real_time"]) * unit
-            L.append("| %s | %.2f | %.2f | %s | %s |" % (r["name"].replace("_median", "").replace("BM_Replan_", ""),
+            L.append("| %s | %.2f | %.2f | %s | %s |" % (re.sub(r"/iterations:\d+", "", r["name"].replace("_median", "").replace("BM_Replan_", "")),
                                                       cpu, wall, "%.0f" % float(r["looks_per_segment"]) if r.get("looks_per_segment") else "-",
                                                       "yes" if cpu <= 5.0 else "no") +
                      ((" %.2f |" % before[r["name"]]) if r["name"] in before else (" - |" if before else "")))

@@ -38,7 +38,7 @@ EnergyQLearner::EnergyQLearner(const QLearningConfig& config) : config_(config) 
 QLearningResult EnergyQLearner::learnPath(int nx, int ny, double cell_size_m, const std::vector<double>& reward,
                                           const std::vector<double>& reward_after, int start, int goal,
                                           double start_heading_rad, const EnergyModel& energy, double price,
-                                          std::mt19937_64& rng) {
+                                          LearnerRng& rng) {
   const int n = nx * ny;
   if (nx < 1 || ny < 1 || static_cast<int>(reward.size()) != n || static_cast<int>(reward_after.size()) != n)
     throw std::invalid_argument("cell_reward/reward_after: size must be nx * ny");

@@ -143,7 +143,7 @@ void QLearner::prepareGrid(int nx, int ny) {
 }
 
 QLearningResult QLearner::learnPath(int nx, int ny, const std::vector<double>& reward, int start, int goal,
-                                    std::mt19937_64& rng, double initial_heading_rad,
+                                    LearnerRng& rng, double initial_heading_rad,
                                     const std::vector<double>* reward_after) {
   // The move count as a compile-time constant: the inner loops over the moves unroll.
   return config_.eight_connected ? learn<8>(nx, ny, reward, start, goal, rng, initial_heading_rad, reward_after)
@@ -151,9 +151,8 @@ QLearningResult QLearner::learnPath(int nx, int ny, const std::vector<double>& r
 }
 
 template <int kMoves>
-QLearningResult QLearner::learn(int nx, int ny, const std::vector<double>& reward, int start, int goal,
-                                std::mt19937_64& rng, double initial_heading_rad,
-                                const std::vector<double>* reward_after) {
+QLearningResult QLearner::learn(int nx, int ny, const std::vector<double>& reward, int start, int goal, LearnerRng& rng,
+                                double initial_heading_rad, const std::vector<double>* reward_after) {
   const int n = nx * ny;
   if (nx < 1 || ny < 1 || static_cast<int>(reward.size()) != n)
     throw std::invalid_argument("cell_reward: size must be nx * ny");
@@ -242,7 +241,9 @@ QLearningResult QLearner::learn(int nx, int ny, const std::vector<double>& rewar
   const int max_steps = config_.max_steps_factor * n;
   const double tol = config_.tolerance * std::max(r_max, 1e-12);
   const double alpha = config_.alpha, keep = 1.0 - config_.alpha, gamma = config_.gamma;
-  const double epsilon = config_.epsilon;
+  // unit(x) < epsilon  <=>  (x >> 11) < epsilon * 2^53 (exact: a power-of-two scaling), i.e.
+  // (x >> 11) < ceil(epsilon * 2^53) for an integer draw: the test without a conversion.
+  const std::uint64_t explore_below = static_cast<std::uint64_t>(std::ceil(config_.epsilon * 0x1.0p53));
   const bool by_policy = config_.convergence == QLearningConvergence::kPolicy;
   int quiet = 0;
   std::vector<int>& last = path_a_;
@@ -285,7 +286,7 @@ QLearningResult QLearner::learn(int nx, int ny, const std::vector<double>& rewar
     bool touched_path = false;
     for (int step = 0; step < max_steps && s != goal; ++step) {
       int a;
-      const bool explore = unit(rng()) < epsilon;
+      const bool explore = (rng() >> 11) < explore_below;
       if (explore)
         a = valid_moves[s * kActions + modMoves(rng(), n_valid[s])];  // exploration
       else

@@ -193,7 +193,7 @@ TEST(QLearning, ReachesGoalNearShortestPathWithHighGain) {
   qc.reward_gain = 24.0;
   qc.gamma = 0.5;
   QLearner q(qc);
-  std::mt19937_64 rng(1);
+  LearnerRng rng(1);
   for (int goal : {63, 7, 56, 27}) {
     std::vector<double> reward(64, 0.001);
     reward[goal] = 0.3428;
@@ -220,7 +220,7 @@ TEST(QLearning, LowGainPrefersHighRewardCells) {
   QLearningConfig lo;
   lo.reward_gain = 2.0;
   lo.gamma = 0.9;
-  std::mt19937_64 rng(2);
+  LearnerRng rng(2);
   const QLearningResult a = QLearner(lo).learnPath(8, 8, reward, 0, 7, rng);
   EXPECT_EQ(a.path.back(), 7);
   const int ridge = static_cast<int>(std::count_if(a.path.begin(), a.path.end(), [](int c) { return c / 8 == 3; }));
@@ -404,7 +404,7 @@ TEST(QLearning, ConsumedPayoutsMakeLoopsWorthlessAndPathsReachTheGoal) {
   qc.gamma = 0.9;
   qc.consume_payouts = false;
   qc.convergence = QLearningConvergence::kValues;  // far goal at gamma 0.9: the values settle
-  std::mt19937_64 rng(3);
+  LearnerRng rng(3);
   const QLearningResult stationary = QLearner(qc).learnPath(8, 8, reward, 0, 63, rng, 0.0, &after);
   qc.consume_payouts = true;
   const QLearningResult consumed = QLearner(qc).learnPath(8, 8, reward, 0, 63, rng, 0.0, &after);
@@ -421,7 +421,7 @@ TEST(QLearning, PolicyConvergenceStopsOnceThePathIsStable) {
   // changing with the episode's history) runs to the cap. Both paths are shortest.
   const std::vector<double> reward(64, 0.3), after(64, 0.2);
   QLearningConfig qc;
-  std::mt19937_64 rng(5);
+  LearnerRng rng(5);
   const QLearningResult policy = QLearner(qc).learnPath(8, 8, reward, 0, 27, rng, 0.0, &after);
   EXPECT_TRUE(policy.converged) << policy.episodes;
   EXPECT_GE(policy.episodes, qc.policy_patience);
@@ -444,7 +444,7 @@ TEST(QLearning, PolicyConvergenceStopsOnceThePathIsStable) {
 
 TEST(QLearning, RewardAfterSizeChecked) {
   QLearner q;
-  std::mt19937_64 rng(1);
+  LearnerRng rng(1);
   const std::vector<double> reward(64, 0.3), bad(3, 0.0);
   EXPECT_THROW(q.learnPath(8, 8, reward, 0, 9, rng, 0.0, &bad), std::invalid_argument);
 }
@@ -458,7 +458,7 @@ TEST(EnergyQLearning, StraightCorridorWhenTurnsAreExpensive) {
   const std::vector<double> reward(64, 0.3428), after(64, 0.2134);
   QLearningConfig qc;
   EnergyQLearner q(qc);
-  std::mt19937_64 rng(5);
+  LearnerRng rng(5);
   const QLearningResult r = q.learnPath(8, 8, 40.0, reward, after, 0, 5, 0.0, em, 0.3428 / 40.0, rng);
   ASSERT_TRUE(r.policy_reached_goal);
   EXPECT_EQ(r.path, (std::vector<int>{1, 2, 3, 4, 5}));

@@ -367,7 +367,7 @@ int main(int argc, char** argv) {
           qc.reward_gain = gn;
           qc.gamma = gm;
           QLearner q(qc);
-          std::mt19937_64 rng(mixSeed(1, 0x4a7));
+          LearnerRng rng(mixSeed(1, 0x4a7));
           const QLearningResult r =
               q.learnPath(g.nx(), g.ny(), reward, base.start_cell, goal, rng, base.start_heading_rad, &reward_after);
           std::vector<int> cells{base.start_cell};

@@ -37,7 +37,7 @@ class EnergyQLearner {
    */
   QLearningResult learnPath(int nx, int ny, double cell_size_m, const std::vector<double>& cell_reward,
                             const std::vector<double>& reward_after, int start, int goal, double start_heading_rad,
-                            const EnergyModel& energy, double price, std::mt19937_64& rng);
+                            const EnergyModel& energy, double price, LearnerRng& rng);
 
  private:
   QLearningConfig config_;

@@ -114,7 +114,7 @@ class QLearningPlanner : public SearchPlanner {
 
  private:
   QLearner learner_;
-  std::mt19937_64 rng_;
+  LearnerRng rng_;
 };
 
 /**
@@ -138,7 +138,7 @@ class QLearningEnergyPlanner : public SearchPlanner {
  private:
   std::vector<int> qPlan(const PlanRequest& request);
   EnergyQLearner learner_;
-  std::mt19937_64 rng_;
+  LearnerRng rng_;
 };
 
 /// Planner names makePlanner() accepts.

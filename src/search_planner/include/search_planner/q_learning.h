@@ -1,13 +1,24 @@
 #pragma once
 // Q-learning with information-gain rewards (thesis Algorithm 2, Eq. 4.32).
 
+#include <pcg_random.hpp>
+
 #include <cstdint>
 #include <limits>
-#include <random>
 #include <string>
 #include <vector>
 
 namespace search_planner {
+
+/**
+ * The learners' random generator (Q initialisation, random starts, exploration): PCG64
+ * (O'Neill, pcg-random.org; Debian libpcg-cpp-dev), seeded by the planner's seed. A replan
+ * draws one or two numbers per Q-learning step; PCG64 is one 128-bit multiply-add per draw,
+ * where std::mt19937_64's draws and block regeneration were about a quarter of a replan
+ * (perf record on bench_replan). The world's generators (targets, sensor looks, maps) stay
+ * std::mt19937_64.
+ */
+using LearnerRng = pcg64;
 
 /**
  * Appends to `path` the cells of a straight grid line from cell `from` to cell `goal`
@@ -97,7 +108,7 @@ class QLearner {
    * @throws std::invalid_argument / std::out_of_range on bad sizes or cells
    */
   QLearningResult learnPath(int nx, int ny, const std::vector<double>& cell_reward, int start, int goal,
-                            std::mt19937_64& rng, double initial_heading_rad = std::numeric_limits<double>::quiet_NaN(),
+                            LearnerRng& rng, double initial_heading_rad = std::numeric_limits<double>::quiet_NaN(),
                             const std::vector<double>* reward_after = nullptr);
 
   /// Q table of the last learnPath(), cells x 8 actions (invalid actions -inf).
@@ -106,8 +117,8 @@ class QLearner {
  private:
   void prepareGrid(int nx, int ny);  // successor table, kept while the grid size is unchanged
   template <int kMoves>
-  QLearningResult learn(int nx, int ny, const std::vector<double>& cell_reward, int start, int goal,
-                        std::mt19937_64& rng, double initial_heading_rad, const std::vector<double>* reward_after);
+  QLearningResult learn(int nx, int ny, const std::vector<double>& cell_reward, int start, int goal, LearnerRng& rng,
+                        double initial_heading_rad, const std::vector<double>* reward_after);
 
   QLearningConfig config_;
   std::vector<double> q_;
