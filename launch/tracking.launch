@@ -50,7 +50,7 @@
       <rosparam command="load" file="$(dirname)/../config/tracking/target_ros.yaml"/>
     </node>
   </group>
-  <node pkg="mrobot" type="tracking_scenario_node" name="tracking_scenario">
+  <node pkg="tracking_planner" type="tracking_scenario_node" name="tracking_scenario">
     <param name="trial" value="$(arg trial)"/>
     <param name="solution" value="$(eval 'uuv' if uuv else 'lbl')"/>
     <param if="$(eval trials_file != '')" name="trials_file" value="$(arg trials_file)"/>

@@ -105,12 +105,6 @@ target_sources(${PROJECT_NAME}_ros PRIVATE
   src/ros/param_tree.cpp
   src/ros/search_mission_ros.cpp
   src/ros/tracking_mission_ros.cpp)
-# sets up a tracking trial on the simulators (start poses, target trajectory)
-add_executable(tracking_scenario_node nodes/tracking_scenario_node.cpp)
-target_compile_options(tracking_scenario_node PRIVATE ${MROBOT_WARNINGS})
-target_link_libraries(tracking_scenario_node ${catkin_LIBRARIES})
-add_dependencies(tracking_scenario_node ${catkin_EXPORTED_TARGETS})
-install(TARGETS tracking_scenario_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # bash: found by rosrun/roslaunch in the package folder; installed as a plain program
 install(PROGRAMS scripts/record_mission DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 catkin_install_python(PROGRAMS scripts/mission_control DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -103,6 +103,7 @@ foreach(cam_node camera_seabed_sim_node apriltag_detector_node)
     ${image_transport_LIBRARIES})
   add_dependencies(${cam_node} ${catkin_EXPORTED_TARGETS})
 endforeach()
+target_sources(camera_seabed_sim_node PRIVATE src/ros/camera_seabed_sim.cpp)  # the node's class
 
 add_executable(camera_roc_study tools/camera_roc_study.cpp)
 target_compile_options(camera_roc_study PRIVATE ${SP_WARN})

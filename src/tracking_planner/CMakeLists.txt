@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS geometry_msgs mrobot_msgs nav_msgs roscpp roslib search_planner std_msgs tf2
-  tf2_geometry_msgs vehicle_sims)
+  tf2_geometry_msgs tf2_ros vehicle_sims)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(benchmark QUIET)
@@ -115,6 +115,14 @@ target_compile_options(survey_range_channel_node PRIVATE ${TP_WARN})
 target_link_libraries(survey_range_channel_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(survey_range_channel_node ${catkin_EXPORTED_TARGETS})
 install(TARGETS survey_range_channel_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# The world's side of a tracking trial in ROS: sets up the simulators (start poses, the
+# target's scripted legs) and publishes the mission start.
+add_executable(tracking_scenario_node nodes/tracking_scenario_node.cpp)
+target_compile_options(tracking_scenario_node PRIVATE ${TP_WARN})
+target_link_libraries(tracking_scenario_node ${PROJECT_NAME}_core ${PROJECT_NAME}_paths ${catkin_LIBRARIES})
+add_dependencies(tracking_scenario_node ${catkin_EXPORTED_TARGETS})
+install(TARGETS tracking_scenario_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ROS glue: the simulated acoustic channel node.
 add_executable(acoustic_channel_node nodes/acoustic_channel_node.cpp src/ros/acoustic_channel_node.cpp)

@@ -4,7 +4,7 @@
   <version>0.1.0</version>
   <description>Thesis ch. 5: 3-UUV / LBL tracking of an evasive target. ROS-free core (sonar
     equation, acoustic channel, particle filter, trilateration, PCRLB, TrackingMission engine,
-    trial configuration), the acoustic channel node and the tracking_trials batch runner. The
+    trial configuration), the acoustic channel and tracking scenario nodes (the simulated world of a trial in ROS) and the tracking_trials batch runner. The
     collaborative Q-learning planner plugs into the UuvMotionPolicy interface.</description>
   <maintainer email="mrobot@example.org">mrobot developers</maintainer>
   <license>BSD</license>
@@ -15,6 +15,7 @@
   <depend>nav_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_geometry_msgs</depend>
+  <depend>tf2_ros</depend>
   <depend>geometry_msgs</depend>
   <depend>std_msgs</depend>
   <depend>search_planner</depend>

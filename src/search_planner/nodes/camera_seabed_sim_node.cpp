@@ -1,199 +1,12 @@
-/**
- * camera_seabed_sim_node: simulated downward UUV camera for the search mission's `camera`
- * sensor mode (thesis section 4.3: AprilTags label the targets in the camera's FOV).
- *
- * When the UUV (truth <vehicle>/ground_truth/odom) enters the acceptance radius of the next waypoint of
- * its current /<vehicle>/waypoints list it takes one look: it renders the seabed footprint
- * under the vehicle with the cell's target tag (tag36h11 id = cell_index mod 587) if the cell
- * is occupied, degraded by the cell's SNR, and publishes it as sensor_msgs/Image (mono8) on
- * /<vehicle>/camera/image_raw with header.stamp = the odom stamp of the look and
- * header.frame_id = <vehicle>/camera_optical, plus a matching camera_info. apriltag_detector_node turns
- * each image into a mrobot_msgs/CellDetection.
- *
- * Params (private): vehicle, nx, ny, cell_size_m, origin_x_m, origin_y_m, snr_env, snr,
- * target_cells, seed, occupancy_prior, camera/{width_px, height_px, altitude_m, hfov_deg,
- * tag_size_m, noise_sigma_at_snr1, contrast_snr_half, blur_sigma_max_px}. See
- * docs/fidelity/search_planner.md, "Camera sensor mode".
- */
-#include <cmath>
-#include <deque>
-#include <map>
+// camera_seabed_sim_node: simulated downward UUV camera of the search mission's `camera`
+// sensor mode (src/ros/camera_seabed_sim.h).
 #include <memory>
-#include <string>
-#include <vector>
 
-#include <cv_bridge/cv_bridge.h>
-#include <image_transport/image_transport.h>
-#include <mrobot_msgs/WaypointList.h>
-#include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
-#include <sensor_msgs/CameraInfo.h>
-#include <sensor_msgs/Image.h>
-#include <sensor_msgs/image_encodings.h>
 
-#include "search_planner/camera_look_trigger.h"
-#include "search_planner/camera_seabed_renderer.h"
-#include "search_planner/camera_sensor.h"
-#include "search_planner/search_grid.h"
-#include <vehicle_sims/process_lifetime.h>
+#include "../src/ros/camera_seabed_sim.h"
 #include <vehicle_sims/master_watch.h>
-#include "vehicle_sims/angles.h"
-
-namespace sp = search_planner;
-
-namespace {
-struct PendingLook {
-  ros::Time stamp;
-  int cell = -1;
-};
-
-class CameraSeabedSim {
- public:
-  explicit CameraSeabedSim(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh) {
-    pnh.param<std::string>("vehicle", vehicle_, "uuv1");
-
-    sp::GridConfig g;
-    pnh.param("nx", g.nx, g.nx);
-    pnh.param("ny", g.ny, g.ny);
-    pnh.param("cell_size_m", g.cell_size_m, g.cell_size_m);
-    pnh.param("origin_x_m", g.origin_x_m, g.origin_x_m);
-    pnh.param("origin_y_m", g.origin_y_m, g.origin_y_m);
-    std::vector<double> snr;
-    if (pnh.getParam("snr", snr)) {
-      if (snr.size() == 1) snr.assign(static_cast<std::size_t>(std::max(0, g.nx * g.ny)), snr[0]);
-    } else {
-      std::string env;
-      pnh.param<std::string>("snr_env", env, "snr3");
-      snr = sp::makeSnrMap(env, g);
-    }
-    grid_ = std::make_unique<sp::SearchGrid>(g, snr);  // throws naming the bad field
-
-    int seed = 1;
-    pnh.param("seed", seed, 1);
-    seed_ = static_cast<std::uint64_t>(seed);
-    occupied_.assign(static_cast<std::size_t>(grid_->cellCount()), 0);
-    std::vector<int> cells;
-    if (pnh.getParam("target_cells", cells)) {
-      for (int c : cells) {
-        grid_->checkCell(c);  // std::out_of_range naming the cell
-        occupied_[static_cast<std::size_t>(c)] = 1;
-      }
-    } else {
-      double prior = 0.5;
-      pnh.param("occupancy_prior", prior, 0.5);
-      occupied_ = sp::placeTargets(grid_->cellCount(), seed_, prior);
-    }
-
-    sp::CameraConfig& c = camera_;
-    double hfov_deg = c.hfov_rad * 180.0 / vehicle_sims::kPi;
-    pnh.param("camera/width_px", c.width_px, c.width_px);
-    pnh.param("camera/height_px", c.height_px, c.height_px);
-    pnh.param("camera/altitude_m", c.altitude_m, c.altitude_m);
-    pnh.param("camera/hfov_deg", hfov_deg, hfov_deg);
-    c.hfov_rad = hfov_deg * vehicle_sims::kPi / 180.0;
-    pnh.param("camera/tag_size_m", c.tag_size_m, c.tag_size_m);
-    pnh.param("camera/noise_sigma_at_snr1", c.noise_sigma_at_snr1, c.noise_sigma_at_snr1);
-    pnh.param("camera/contrast_snr_half", c.contrast_snr_half, c.contrast_snr_half);
-    pnh.param("camera/blur_sigma_max_px", c.blur_sigma_max_px, c.blur_sigma_max_px);
-    // Same rendering (and per-look seeding) as the batch harness's CameraSensor.
-    sensor_ = std::make_unique<sp::CameraSensor>(*grid_, occupied_, seed_, c, sp::AprilTagDetectorConfig(),
-                                                 sp::defaultCameraOperatingPoint());
-
-    std::string occ;
-    for (int i = 0; i < grid_->cellCount(); ++i)
-      if (occupied_[static_cast<std::size_t>(i)] != 0) occ += std::to_string(i) + " ";
-    ROS_INFO_STREAM("camera_seabed_sim: " << vehicle_ << ", grid " << g.nx << "x" << g.ny << " x " << g.cell_size_m
-                                          << " m, footprint " << c.footprintWidthM() << " m, tag " << c.tag_size_m
-                                          << " m, targets in cells [ " << occ << "]");
-
-    // relative names (remap to rename); the world renders from the vehicle's true pose
-    const std::string& ns = vehicle_;
-    image_transport::ImageTransport it(nh_);
-    camera_pub_ = it.advertiseCamera(ns + "/camera/image_raw", 10);
-    odom_sub_ = nh_.subscribe(ns + "/ground_truth/odom", 50, &CameraSeabedSim::onOdom, this);
-    wp_sub_ = nh_.subscribe(ns + "/waypoints", 5, &CameraSeabedSim::onWaypoints, this);
-    timer_ = nh_.createTimer(ros::Duration(0.02), &CameraSeabedSim::onTimer, this);
-  }
-
- private:
-  void onWaypoints(const mrobot_msgs::WaypointList& msg) {
-    if (!msg.vehicle.empty() && msg.vehicle != vehicle_) {
-      ROS_WARN_STREAM_THROTTLE(5.0, "camera_seabed_sim: ignoring waypoints for vehicle '" << msg.vehicle << "'");
-      return;
-    }
-    std::vector<sp::LookWaypoint> wps;
-    for (const auto& w : msg.waypoints)
-      wps.push_back({w.position.x, w.position.y, w.position.z, w.acceptance_radius_m});
-    try {
-      trigger_.setWaypoints(wps);
-    } catch (const std::exception& e) {
-      ROS_ERROR_STREAM("camera_seabed_sim: rejected waypoint list: " << e.what());
-    }
-  }
-
-  void onOdom(const nav_msgs::Odometry& msg) {
-    const auto& p = msg.pose.pose.position;
-    if (!trigger_.update(p.x, p.y, p.z)) return;
-    const int cell = grid_->cellAt(p.x, p.y);
-    if (cell < 0) {
-      ROS_WARN_STREAM_THROTTLE(5.0, "camera_seabed_sim: look at (" << p.x << ", " << p.y << ") is outside the grid");
-      return;
-    }
-    pending_.push_back({msg.header.stamp, cell});
-  }
-
-  void onTimer(const ros::TimerEvent&) {
-    while (!pending_.empty()) {
-      const PendingLook look = pending_.front();
-      pending_.pop_front();
-      const auto cell = static_cast<std::uint32_t>(look.cell);
-      const std::uint32_t pass = ++passes_[cell];
-      cv_bridge::CvImage out;
-      out.header.stamp = look.stamp;
-      out.header.frame_id = vehicle_ + "/camera_optical";
-      out.encoding = sensor_msgs::image_encodings::MONO8;
-      try {
-        out.image = sensor_->renderLook(look.cell, pass);  // the same seed gives the same n-th image of a cell
-      } catch (const std::exception& e) {
-        ROS_ERROR_STREAM("camera_seabed_sim: render failed for cell " << cell << ": " << e.what());
-        continue;
-      }
-      camera_pub_.publish(*out.toImageMsg(), cameraInfo(out.header));
-      ROS_DEBUG_STREAM("camera_seabed_sim: look " << pass << " at cell " << cell << " (snr " << grid_->snr(look.cell)
-                                                  << (occupied_[cell] != 0 ? ", target)" : ", empty)"));
-    }
-  }
-
-  sensor_msgs::CameraInfo cameraInfo(const std_msgs::Header& header) const {
-    const sp::CameraConfig& c = camera_;
-    sensor_msgs::CameraInfo info;
-    info.header = header;
-    info.width = static_cast<std::uint32_t>(c.width_px);
-    info.height = static_cast<std::uint32_t>(c.height_px);
-    info.distortion_model = "plumb_bob";
-    info.D.assign(5, 0.0);
-    const double f = c.focalLengthPx();
-    info.K = {f, 0.0, c.width_px / 2.0, 0.0, f, c.height_px / 2.0, 0.0, 0.0, 1.0};
-    info.R = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
-    info.P = {f, 0.0, c.width_px / 2.0, 0.0, 0.0, f, c.height_px / 2.0, 0.0, 0.0, 0.0, 1.0, 0.0};
-    return info;
-  }
-
-  ros::NodeHandle nh_;
-  std::string vehicle_;
-  std::unique_ptr<sp::SearchGrid> grid_;
-  sp::CameraConfig camera_;
-  std::unique_ptr<sp::CameraSensor> sensor_;
-  std::vector<std::uint8_t> occupied_;
-  std::uint64_t seed_ = 1;
-  sp::WaypointLookTrigger trigger_;
-  std::deque<PendingLook> pending_;
-  std::map<std::uint32_t, std::uint32_t> passes_;
-  image_transport::CameraPublisher camera_pub_;
-  ros::Subscriber odom_sub_, wp_sub_;
-  ros::Timer timer_;
-};
-}  // namespace
+#include <vehicle_sims/process_lifetime.h>
 
 int main(int argc, char** argv) {
   vehicle_sims::dieWithParent();  // roslaunch killed (even -9): this node shuts down too
@@ -201,9 +14,9 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "camera_seabed_sim_node");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
-  std::unique_ptr<CameraSeabedSim> node;
+  std::unique_ptr<search_planner::CameraSeabedSim> node;
   try {
-    node = std::make_unique<CameraSeabedSim>(nh, pnh);
+    node = std::make_unique<search_planner::CameraSeabedSim>(nh, pnh);
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("camera_seabed_sim_node: bad configuration: " << e.what());
     ros::requestShutdown();
