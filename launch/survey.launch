@@ -77,7 +77,7 @@
   <node pkg="tf2_ros" type="static_transform_publisher" name="uav_camera_optical_tf"
         args="0 0 0 -1.5707963267948966 0 -1.5707963267948966 uav/camera uav/camera_optical"/>
 
-  <node pkg="mrobot" type="uav_camera_sim_node" name="uav_camera_sim">
+  <node pkg="vehicle_sims" type="uav_camera_sim_node" name="uav_camera_sim">
     <rosparam file="$(arg cfg)/mission.yaml" command="load"/>
     <rosparam file="$(arg cfg)/target_$(arg target).yaml" command="load"/>
     <param name="rate_hz" value="2.0"/>

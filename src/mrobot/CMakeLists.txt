@@ -47,31 +47,31 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenC
 
 # vehicle_sims' ROS-free core (its kinematic models) for the lockstep
 # harness: by target when built in the same workspace, else the installed libraries.
+# Its ROS glue (RosParamSource, the world's types <-> messages) for the ROS layer, likewise.
 if(TARGET vehicle_sims_core)
   set(VEHICLE_SIMS_CORE vehicle_sims_core)
+  set(VEHICLE_SIMS_ROS vehicle_sims_ros)
 else()
   find_library(VEHICLE_SIMS_CORE_LIB vehicle_sims_core PATHS ${vehicle_sims_LIBRARY_DIRS} ${CATKIN_DEVEL_PREFIX}/lib)
+  find_library(VEHICLE_SIMS_ROS_LIB vehicle_sims_ros PATHS ${vehicle_sims_LIBRARY_DIRS} ${CATKIN_DEVEL_PREFIX}/lib)
   set(VEHICLE_SIMS_CORE ${VEHICLE_SIMS_CORE_LIB})
+  set(VEHICLE_SIMS_ROS ${VEHICLE_SIMS_ROS_LIB})
 endif()
 
-# --- ROS-free core (no roscpp): geometry, planners, CNA, footprint, mission engine ---
+# --- ROS-free core (no roscpp): planners, CNA, footprint extraction, mission engine ---
+# (the target, its footprint, the camera model and the parameter sources: vehicle_sims' core)
 add_library(${PROJECT_NAME}_core
   src/boustrophedon_planner.cpp
-  src/camera_model.cpp
   src/cna_error_model.cpp
   src/cna_model_comparison.cpp
   src/cna_planner.cpp
-  src/footprint.cpp
   src/footprint_extractor.cpp
-  src/param_source.cpp
   src/survey_config.cpp
   src/survey_mission.cpp
-  src/target.cpp
-  src/target_renderer.cpp
   src/uav_spiral_planner.cpp
 )
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${MROBOT_WARNINGS})
-target_link_libraries(${PROJECT_NAME}_core ${OpenCV_LIBRARIES} yaml-cpp)
+target_link_libraries(${PROJECT_NAME}_core ${VEHICLE_SIMS_CORE} ${OpenCV_LIBRARIES} yaml-cpp)
 set_target_properties(${PROJECT_NAME}_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Lockstep batch harness (ROS-free: mrobot_core + vehicle_sims_core).
@@ -89,11 +89,9 @@ add_library(${PROJECT_NAME}_ros
   src/ros/mission_ros.cpp
   src/ros/survey_markers.cpp
   src/ros/survey_mission_ros.cpp
-  src/ros/survey_params.cpp
-  src/ros/uav_camera_sim.cpp
 )
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${MROBOT_WARNINGS})
-target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES} ${OpenCV_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${VEHICLE_SIMS_ROS} ${catkin_LIBRARIES} ${OpenCV_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 
 # --- search/tracking missions ---
@@ -123,10 +121,6 @@ add_executable(${PROJECT_NAME}_node nodes/mrobot_node.cpp)
 target_compile_options(${PROJECT_NAME}_node PRIVATE ${MROBOT_WARNINGS})
 target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 
-add_executable(uav_camera_sim_node nodes/uav_camera_sim_node.cpp)
-target_compile_options(uav_camera_sim_node PRIVATE ${MROBOT_WARNINGS})
-target_link_libraries(uav_camera_sim_node ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
-
 # --- CLIs ---
 add_executable(survey_study tools/survey_study.cpp)
 target_compile_options(survey_study PRIVATE ${MROBOT_WARNINGS})
@@ -136,7 +130,7 @@ install(TARGETS ${PROJECT_NAME}_batch ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS ${PROJECT_NAME}_node survey_study uav_camera_sim_node
+install(TARGETS ${PROJECT_NAME}_node survey_study
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
@@ -205,6 +199,6 @@ if(MROBOT_FUZZ)
   # the message conversions alone (not the whole ROS layer)
   add_executable(fuzz_msg_validators test/fuzz/fuzz_msg_validators.cpp src/ros/conversions.cpp)
   target_compile_options(fuzz_msg_validators PRIVATE ${MROBOT_WARNINGS} -fsanitize=fuzzer)
-  target_link_libraries(fuzz_msg_validators ${PROJECT_NAME}_core ${catkin_LIBRARIES} -fsanitize=fuzzer)
+  target_link_libraries(fuzz_msg_validators ${PROJECT_NAME}_core ${VEHICLE_SIMS_ROS} ${catkin_LIBRARIES} -fsanitize=fuzzer)
   add_dependencies(fuzz_msg_validators ${catkin_EXPORTED_TARGETS})
 endif()

@@ -14,24 +14,32 @@ find_package(Eigen3 REQUIRED)
 # include/vehicle_sims/cli.h, the command-line helper of every mrobot tool (header-only)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
+find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS diagnostic_updater geometry_msgs image_transport mrobot_msgs nav_msgs roscpp rosgraph_msgs sensor_msgs
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
+  CATKIN_DEPENDS cv_bridge diagnostic_updater geometry_msgs image_transport mrobot_msgs nav_msgs roscpp rosgraph_msgs sensor_msgs
     std_msgs tf2 tf2_geometry_msgs tf2_ros xmlrpcpp
-  DEPENDS EIGEN3
+  DEPENDS EIGEN3 OpenCV
 )
 
 set(VS_WARNINGS -Wall -Wextra -Wpedantic -Werror)
 
 include_directories(include)
-include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
-# ROS-free core (no roscpp).
+# ROS-free core (no roscpp): the vehicle models and the lockstep World, and the survey's
+# world (floating target, its footprint, the UAV camera model and its renderer, the parameter
+# sources their loaders read), shared by the world's nodes and by mrobot's survey core.
 add_library(${PROJECT_NAME}_core
+  src/camera_model.cpp
   src/config.cpp
   src/dead_reckoning.cpp
+  src/floating_target.cpp
+  src/footprint.cpp
+  src/param_source.cpp
+  src/target_renderer.cpp
   src/target_vehicle.cpp
   src/uav.cpp
   src/unicycle.cpp
@@ -42,12 +50,18 @@ add_library(${PROJECT_NAME}_core
   src/world.cpp
 )
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${VS_WARNINGS})
+target_link_libraries(${PROJECT_NAME}_core ${OpenCV_LIBRARIES} yaml-cpp)
 set_target_properties(${PROJECT_NAME}_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 
-# ROS glue (parameter loading, message conversion, the node class); not exported.
+# ROS glue (parameter loading, message conversion, the node classes). Exported for its public
+# headers include/vehicle_sims/ros/ (RosParamSource, the world's types <-> messages), which
+# mrobot's ROS layer shares; src/ros/*.h stay private.
 add_library(${PROJECT_NAME}_ros
+  src/ros/conversions.cpp
   src/ros/param_loader.cpp
+  src/ros/ros_param_source.cpp
+  src/ros/uav_camera_sim.cpp
   src/ros/vehicle_sim_ros.cpp
 )
 target_include_directories(${PROJECT_NAME}_ros PRIVATE src)
@@ -72,6 +86,12 @@ target_include_directories(vehicle_sim_node PRIVATE src)
 target_compile_options(vehicle_sim_node PRIVATE ${VS_WARNINGS})
 target_link_libraries(vehicle_sim_node ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 
+# the UAV's nadir camera over the floating target (the survey's world)
+add_executable(uav_camera_sim_node nodes/uav_camera_sim_node.cpp)
+target_include_directories(uav_camera_sim_node PRIVATE src)
+target_compile_options(uav_camera_sim_node PRIVATE ${VS_WARNINGS})
+target_link_libraries(uav_camera_sim_node ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+
 add_executable(sim_clock_node nodes/sim_clock_node.cpp)
 target_compile_options(sim_clock_node PRIVATE ${VS_WARNINGS})
 target_link_libraries(sim_clock_node ${catkin_LIBRARIES})
@@ -85,7 +105,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_image_transport_plugins ${P
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS list_transports sim_benchmark sim_clock_node vehicle_sim_node
+install(TARGETS list_transports sim_benchmark sim_clock_node uav_camera_sim_node vehicle_sim_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

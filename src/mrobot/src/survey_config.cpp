@@ -22,45 +22,6 @@ Vec3 vec3(const ParamSource& p, const std::string& key, const Vec3& def) {
 
 }  // namespace
 
-CameraModel loadCameraModel(const ParamSource& p) {
-  int w = 640, h = 480;
-  double hfov = 1.2;
-  p.get("camera.width_px", &w);
-  p.get("camera.height_px", &h);
-  p.get("camera.hfov_rad", &hfov);
-  return CameraModel::fromFov(w, h, hfov);
-}
-
-TargetModel loadTargetModel(const ParamSource& p) {
-  TargetModel t;
-  p.get("target.name", &t.name);
-  p.get("target_truth.length_m", &t.length_m);
-  p.get("target_truth.width_m", &t.width_m);
-  p.get("target_truth.height_m", &t.height_m);
-  p.get("target_truth.draft_m", &t.draft_m);
-  p.get("target_truth.x", &t.pose.position.x());
-  p.get("target_truth.y", &t.pose.position.y());
-  p.get("target_truth.yaw_rad", &t.pose.yaw_rad);
-  std::vector<double> parts;
-  if (p.get("target_truth.parts", &parts)) {
-    if (parts.size() % 6 != 0)
-      throw std::invalid_argument(
-          "parameter target_truth.parts must hold 6 numbers per part "
-          "(centre_x, centre_y, length_m, width_m, z_min_m, z_max_m)");
-    for (std::size_t i = 0; i < parts.size(); i += 6) {
-      HullPart h;
-      h.centre = Vec2(parts[i], parts[i + 1]);
-      h.length_m = parts[i + 2];
-      h.width_m = parts[i + 3];
-      h.z_min_m = parts[i + 4];
-      h.z_max_m = parts[i + 5];
-      t.parts.push_back(h);
-    }
-  }
-  t.validate();
-  return t;
-}
-
 SurveyMissionConfig loadSurveyMissionConfig(const ParamSource& p) {
   SurveyMissionConfig c;
   p.get("target.reported.x", &c.reported_position.x());

@@ -4,11 +4,9 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "mrobot/camera_model.h"
-#include "mrobot/footprint.h"
+#include "mrobot/world_model.h"
 #include "mrobot/footprint_extractor.h"
-#include "mrobot/target.h"
-#include "mrobot/target_renderer.h"
+#include "vehicle_sims/target_renderer.h"
 
 using namespace mrobot;
 

@@ -2,7 +2,7 @@
 /** @file boustrophedon_planner.h  UUV lawn-mower survey under the water-plane footprint (Sec. 3.2.2). */
 #include <vector>
 
-#include "mrobot/target.h"
+#include "mrobot/world_model.h"
 #include "mrobot/uav_spiral_planner.h"
 #include "mrobot/waypoint.h"
 

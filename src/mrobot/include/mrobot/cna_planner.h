@@ -6,8 +6,7 @@
 #include <vector>
 
 #include "mrobot/cna_error_model.h"
-#include "mrobot/footprint.h"
-#include "mrobot/target.h"
+#include "mrobot/world_model.h"
 
 namespace mrobot {
 

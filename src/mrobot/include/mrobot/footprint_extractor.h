@@ -2,8 +2,7 @@
 /** @file footprint_extractor.h  Target footprint from a nadir UAV image (OpenCV). */
 #include <opencv2/core.hpp>
 
-#include "mrobot/camera_model.h"
-#include "mrobot/footprint.h"
+#include "mrobot/world_model.h"
 
 namespace mrobot {
 

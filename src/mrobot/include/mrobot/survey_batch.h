@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "mrobot/survey_mission.h"
-#include "mrobot/target.h"
-#include "mrobot/target_renderer.h"
+#include "mrobot/world_model.h"
+#include "vehicle_sims/target_renderer.h"
 #include <tracking_planner/survey_range_channel.h>
 
 namespace tracking_planner {
@@ -34,7 +34,7 @@ struct BatchVehicle {
 struct BatchConfig {
   SurveyMissionConfig mission;
   TargetModel target;  ///< ground truth rendered by the camera
-  RenderConfig render;
+  vehicle_sims::RenderConfig render;
   BatchVehicle uav, usv, uuv;
   double dt_s = 0.1;             ///< [s] lockstep period (vehicle step and mission step)
   double camera_period_s = 0.5;  ///< [s] image period

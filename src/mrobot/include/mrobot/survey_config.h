@@ -1,9 +1,8 @@
 #pragma once
 /** @file survey_config.h  Survey mission configuration from parameters (ROS or YAML). */
-#include "mrobot/param_source.h"
+#include "mrobot/world_model.h"
 #include "mrobot/survey_batch.h"
 #include "mrobot/survey_mission.h"
-#include "mrobot/target.h"
 
 namespace mrobot {
 
@@ -13,10 +12,6 @@ namespace mrobot {
  * @throws std::invalid_argument naming the bad/mistyped parameter.
  */
 SurveyMissionConfig loadSurveyMissionConfig(const ParamSource& p);
-/** Ground-truth target (`target_truth.*`) rendered by the camera simulator. */
-TargetModel loadTargetModel(const ParamSource& p);
-/** Camera intrinsics (`camera.width_px`, `height_px`, `hfov_rad`). */
-CameraModel loadCameraModel(const ParamSource& p);
 /**
  * One vehicle's batch settings from a vehicle_sims node config (`initial_pose.*`,
  * `<type>.cruise_speed_mps`, `<type>.max_turn_rate_rad_s`, `uuv.dead_reckoning.*`).

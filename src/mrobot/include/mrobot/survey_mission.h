@@ -12,9 +12,8 @@
 #include <vector>
 
 #include "mrobot/boustrophedon_planner.h"
-#include "mrobot/camera_model.h"
+#include "mrobot/world_model.h"
 #include "mrobot/cna_planner.h"
-#include "mrobot/target.h"
 #include "mrobot/uav_spiral_planner.h"
 #include "mrobot/waypoint.h"
 

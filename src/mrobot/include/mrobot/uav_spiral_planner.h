@@ -2,8 +2,7 @@
 /** @file uav_spiral_planner.h  Descending rectangular spiral for UAV photogrammetry (Sec. 3.2.2, Fig. 3.3). */
 #include <array>
 
-#include "mrobot/camera_model.h"
-#include "mrobot/footprint.h"
+#include "mrobot/world_model.h"
 #include "mrobot/waypoint.h"
 
 namespace mrobot {

@@ -20,7 +20,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "mrobot/ros/conversions.h"
-#include "mrobot/ros/ros_param_source.h"
+#include "vehicle_sims/ros/ros_param_source.h"
 #include "mrobot/ros/survey_markers.h"
 #include "mrobot/survey_config.h"
 
@@ -31,7 +31,7 @@ SurveyMissionRos::SurveyMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
   initRunState(pnh_);
   status_timer_ = nh_.createTimer(ros::Duration(1.0), &SurveyMissionRos::onStatusTimer, this);
   try {
-    RosParamSource params(pnh_);
+    vehicle_sims::RosParamSource params(pnh_);
     mission_ = std::make_unique<SurveyMission>(loadSurveyMissionConfig(params));
     params.get("stale_timeout_s", &stale_timeout_s_);
     params.get("start_delay_s", &start_delay_s_);

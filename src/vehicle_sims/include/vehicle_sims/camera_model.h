@@ -1,8 +1,9 @@
 #pragma once
 /** @file camera_model.h  Gimbal-stabilised nadir (downward) pinhole camera of the UAV. */
-#include "mrobot/geometry.h"
+#include "vehicle_sims/geometry.h"
+#include "vehicle_sims/param_source.h"
 
-namespace mrobot {
+namespace vehicle_sims {
 
 /**
  * Pinhole camera looking straight down from the UAV (gimbal keeps it nadir; roll/pitch of
@@ -36,4 +37,10 @@ struct CameraModel {
   bool inImage(const Eigen::Vector2d& uv, double margin_px = 0.0) const;
 };
 
-}  // namespace mrobot
+/**
+ * Camera intrinsics (`camera.width_px`, `height_px`, `hfov_rad`), as the camera simulator and
+ * the survey mission read them. @throws std::invalid_argument naming the bad parameter.
+ */
+CameraModel loadCameraModel(const ParamSource& p);
+
+}  // namespace vehicle_sims

@@ -1,4 +1,4 @@
-#include "mrobot/ros/uav_camera_sim.h"
+#include "ros/uav_camera_sim.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -8,11 +8,10 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/image_encodings.h>
 
-#include "mrobot/ros/conversions.h"
-#include "mrobot/ros/ros_param_source.h"
-#include "mrobot/survey_config.h"
+#include "vehicle_sims/ros/conversions.h"
+#include "vehicle_sims/ros/ros_param_source.h"
 
-namespace mrobot {
+namespace vehicle_sims {
 
 UavCameraSim::UavCameraSim(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   RosParamSource p(pnh);
@@ -109,4 +108,4 @@ void UavCameraSim::renderAndPublish() {
   ++published_;
 }
 
-}  // namespace mrobot
+}  // namespace vehicle_sims

@@ -3,9 +3,9 @@
 
 #include <xmlrpcpp/XmlRpcValue.h>
 
-#include "mrobot/ros/ros_param_source.h"
+#include "vehicle_sims/ros/ros_param_source.h"
 
-namespace mrobot {
+namespace vehicle_sims {
 
 namespace {
 std::string rosKey(std::string k) {
@@ -75,4 +75,4 @@ bool RosParamSource::get(const std::string& key, std::vector<double>* v) const {
   return true;
 }
 
-}  // namespace mrobot
+}  // namespace vehicle_sims

@@ -1,10 +1,10 @@
-#include "mrobot/footprint.h"
+#include "vehicle_sims/footprint.h"
 
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
-namespace mrobot {
+namespace vehicle_sims {
 
 namespace {
 /** A rectangle is symmetric under a half turn: report its length axis in (-pi/2, pi/2]. */
@@ -86,4 +86,4 @@ double distanceToBox(const Footprint& fp, double z_min_m, double z_max_m, const 
   return std::hypot(dh, dz);
 }
 
-}  // namespace mrobot
+}  // namespace vehicle_sims

@@ -1,10 +1,10 @@
-#include "mrobot/param_source.h"
+#include "vehicle_sims/param_source.h"
 
 #include <stdexcept>
 
 #include "vehicle_sims/yaml_file.h"
 
-namespace mrobot {
+namespace vehicle_sims {
 
 void YamlParamSource::addFile(const std::string& path) {
   const YAML::Node root = vehicle_sims::loadYamlFile(path, "config file");
@@ -64,4 +64,4 @@ bool YamlParamSource::get(const std::string& key, std::vector<double>* v) const 
   return true;
 }
 
-}  // namespace mrobot
+}  // namespace vehicle_sims

@@ -2,7 +2,7 @@
 // Exits 1 with a ROS_ERROR naming the parameter on a bad configuration.
 #include <ros/ros.h>
 
-#include "mrobot/ros/uav_camera_sim.h"
+#include "ros/uav_camera_sim.h"
 #include <vehicle_sims/process_lifetime.h>
 #include <vehicle_sims/master_watch.h>
 
@@ -12,9 +12,9 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "uav_camera_sim");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
-  std::unique_ptr<mrobot::UavCameraSim> sim;
+  std::unique_ptr<vehicle_sims::UavCameraSim> sim;
   try {
-    sim = std::make_unique<mrobot::UavCameraSim>(nh, pnh);
+    sim = std::make_unique<vehicle_sims::UavCameraSim>(nh, pnh);
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("uav_camera_sim_node: invalid configuration: " << e.what());
     return 1;

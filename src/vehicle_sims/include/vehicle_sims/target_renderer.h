@@ -4,10 +4,10 @@
 
 #include <opencv2/core.hpp>
 
-#include "mrobot/camera_model.h"
-#include "mrobot/target.h"
+#include "vehicle_sims/camera_model.h"
+#include "vehicle_sims/floating_target.h"
 
-namespace mrobot {
+namespace vehicle_sims {
 
 /** Colours (BGR) and noise of the synthetic scene. */
 struct RenderConfig {
@@ -27,4 +27,4 @@ struct RenderConfig {
 cv::Mat renderNadirImage(const CameraModel& camera, const Pose3& cam, const TargetModel& target, std::mt19937_64& rng,
                          const RenderConfig& cfg = RenderConfig());
 
-}  // namespace mrobot
+}  // namespace vehicle_sims

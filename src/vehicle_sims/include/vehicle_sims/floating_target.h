@@ -1,11 +1,12 @@
 #pragma once
-/** @file target.h  Floating survey targets and their operating environment (Sec. 3.2.4, 3.3.2). */
+/** @file floating_target.h  Floating survey targets and their operating environment (Sec. 3.2.4, 3.3.2). */
 #include <string>
 #include <vector>
 
-#include "mrobot/footprint.h"
+#include "vehicle_sims/footprint.h"
+#include "vehicle_sims/param_source.h"
 
-namespace mrobot {
+namespace vehicle_sims {
 
 /** One rectangular hull part in the target frame (x along the length axis, z up, waterline 0). */
 struct HullPart {
@@ -57,4 +58,10 @@ struct Environment {
   void checkTargetFits(const Footprint& fp, double draft_m) const;
 };
 
-}  // namespace mrobot
+/**
+ * Ground-truth target (`target.name`, `target_truth.*`) rendered by the camera simulator.
+ * @throws std::invalid_argument naming the bad or mistyped parameter.
+ */
+TargetModel loadTargetModel(const ParamSource& p);
+
+}  // namespace vehicle_sims

@@ -10,7 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-namespace mrobot {
+namespace vehicle_sims {
 
 class ParamSource {
  public:
@@ -46,4 +46,4 @@ class YamlParamSource : public ParamSource {
   std::map<std::string, YAML::Node> leaves_;
 };
 
-}  // namespace mrobot
+}  // namespace vehicle_sims

@@ -22,11 +22,11 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 
-#include "mrobot/camera_model.h"
-#include "mrobot/target.h"
-#include "mrobot/target_renderer.h"
+#include "vehicle_sims/camera_model.h"
+#include "vehicle_sims/floating_target.h"
+#include "vehicle_sims/target_renderer.h"
 
-namespace mrobot {
+namespace vehicle_sims {
 
 class UavCameraSim {
  public:
@@ -63,4 +63,4 @@ class UavCameraSim {
   ros::WallTime last_hold_wall_;
 };
 
-}  // namespace mrobot
+}  // namespace vehicle_sims

@@ -2,9 +2,9 @@
 /** @file ros_param_source.h  ParamSource over a ROS parameter namespace ("a.b" -> "a/b"). */
 #include <ros/ros.h>
 
-#include "mrobot/param_source.h"
+#include "vehicle_sims/param_source.h"
 
-namespace mrobot {
+namespace vehicle_sims {
 
 class RosParamSource : public ParamSource {
  public:
@@ -20,4 +20,4 @@ class RosParamSource : public ParamSource {
   ros::NodeHandle nh_;
 };
 
-}  // namespace mrobot
+}  // namespace vehicle_sims

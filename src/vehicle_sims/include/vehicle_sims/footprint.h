@@ -2,9 +2,9 @@
 /** @file footprint.h  Water-plane footprint of a floating target (three corners, Fig. 3.2). */
 #include <array>
 
-#include "mrobot/geometry.h"
+#include "vehicle_sims/geometry.h"
 
-namespace mrobot {
+namespace vehicle_sims {
 
 /**
  * Rectangular water-plane footprint given by three consecutive corners c0, c1, c2
@@ -56,4 +56,4 @@ class Footprint {
 /** Horizontal 3D distance helper: distance [m] from point p to the box footprint x [z_min, z_max]. */
 double distanceToBox(const Footprint& fp, double z_min_m, double z_max_m, const Vec3& p);
 
-}  // namespace mrobot
+}  // namespace vehicle_sims

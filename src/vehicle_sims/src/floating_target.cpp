@@ -1,9 +1,9 @@
-#include "mrobot/target.h"
+#include "vehicle_sims/floating_target.h"
 
 #include <sstream>
 #include <stdexcept>
 
-namespace mrobot {
+namespace vehicle_sims {
 
 namespace {
 void requirePositive(double v, const std::string& name) {
@@ -89,4 +89,34 @@ void Environment::checkTargetFits(const Footprint& fp, double draft_m) const {
   }
 }
 
-}  // namespace mrobot
+TargetModel loadTargetModel(const ParamSource& p) {
+  TargetModel t;
+  p.get("target.name", &t.name);
+  p.get("target_truth.length_m", &t.length_m);
+  p.get("target_truth.width_m", &t.width_m);
+  p.get("target_truth.height_m", &t.height_m);
+  p.get("target_truth.draft_m", &t.draft_m);
+  p.get("target_truth.x", &t.pose.position.x());
+  p.get("target_truth.y", &t.pose.position.y());
+  p.get("target_truth.yaw_rad", &t.pose.yaw_rad);
+  std::vector<double> parts;
+  if (p.get("target_truth.parts", &parts)) {
+    if (parts.size() % 6 != 0)
+      throw std::invalid_argument(
+          "parameter target_truth.parts must hold 6 numbers per part "
+          "(centre_x, centre_y, length_m, width_m, z_min_m, z_max_m)");
+    for (std::size_t i = 0; i < parts.size(); i += 6) {
+      HullPart h;
+      h.centre = Vec2(parts[i], parts[i + 1]);
+      h.length_m = parts[i + 2];
+      h.width_m = parts[i + 3];
+      h.z_min_m = parts[i + 4];
+      h.z_max_m = parts[i + 5];
+      t.parts.push_back(h);
+    }
+  }
+  t.validate();
+  return t;
+}
+
+}  // namespace vehicle_sims

@@ -1,10 +1,10 @@
-#include "mrobot/target_renderer.h"
+#include "vehicle_sims/target_renderer.h"
 
 #include <algorithm>
 
 #include <opencv2/imgproc.hpp>
 
-namespace mrobot {
+namespace vehicle_sims {
 
 namespace {
 constexpr int kShift = 4;  // sub-pixel bits for the polygon fill
@@ -55,4 +55,4 @@ cv::Mat renderNadirImage(const CameraModel& camera, const Pose3& cam, const Targ
   return img;
 }
 
-}  // namespace mrobot
+}  // namespace vehicle_sims

@@ -1,11 +1,11 @@
-#include "mrobot/camera_model.h"
+#include "vehicle_sims/camera_model.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace mrobot {
+namespace vehicle_sims {
 
 CameraModel CameraModel::fromFov(int width_px, int height_px, double hfov_rad) {
   if (width_px <= 0 || height_px <= 0) throw std::invalid_argument("camera width_px/height_px must be > 0");
@@ -56,4 +56,13 @@ bool CameraModel::inImage(const Eigen::Vector2d& uv, double m) const {
   return uv.x() >= m && uv.y() >= m && uv.x() <= width_px - 1 - m && uv.y() <= height_px - 1 - m;
 }
 
-}  // namespace mrobot
+CameraModel loadCameraModel(const ParamSource& p) {
+  int w = 640, h = 480;
+  double hfov = 1.2;
+  p.get("camera.width_px", &w);
+  p.get("camera.height_px", &h);
+  p.get("camera.hfov_rad", &hfov);
+  return CameraModel::fromFov(w, h, hfov);
+}
+
+}  // namespace vehicle_sims
