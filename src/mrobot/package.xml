@@ -2,7 +2,7 @@
 <package format="3">
   <name>mrobot</name>
   <version>0.1.0</version>
-  <description>mRobot: the mission planner hosted on the USV (thesis ch. 3-5). Survey mission: initial UAV survey, OpenCV target footprint, UAV photogrammetry spiral, UUV boustrophedon, adaptive CNA heading planner (Algorithm 1), the UAV downward camera simulator, and the survey_study batch tool. A ROS-free core library (mrobot_core) and one node (mrobot_node) that selects the mission by ~mission.</description>
+  <description>mRobot: the mission planner hosted on the USV (thesis ch. 3-5). Survey mission: initial UAV survey, OpenCV target footprint, UAV photogrammetry spiral, UUV boustrophedon, adaptive CNA heading planner (Algorithm 1), and the survey_study batch tool. What runs on the vehicles; the simulated world is in vehicle_sims and the planner packages. A ROS-free core library (mrobot_core) and one node (mrobot_node) that selects the mission by ~mission.</description>
   <maintainer email="mrobot@example.org">mrobot developers</maintainer>
   <license>BSD</license>
 
