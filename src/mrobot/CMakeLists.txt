@@ -156,7 +156,7 @@ install(TARGETS ${PROJECT_NAME}_launch_guard RUNTIME DESTINATION ${CATKIN_PACKAG
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_add_gtest(test_${PROJECT_NAME}_core
-    test/test_footprint.cpp
+    test/test_footprint_extractor.cpp
     test/test_planners.cpp
     test/test_cna.cpp
     test/test_main.cpp)

@@ -120,6 +120,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_config.cpp
     test/test_dead_reckoning.cpp
     test/test_kinematics.cpp
+    test/test_survey_world.cpp
     test/test_target.cpp
     test/test_world.cpp
     test/test_main.cpp)
