@@ -161,6 +161,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_cna.cpp
     test/test_main.cpp)
   target_compile_options(test_${PROJECT_NAME}_core PRIVATE ${MROBOT_WARNINGS})
+  # test/footprint_compare.h, the footprint comparison vehicle_sims' tests use too
+  target_include_directories(test_${PROJECT_NAME}_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../vehicle_sims/test)
   target_link_libraries(test_${PROJECT_NAME}_core ${PROJECT_NAME}_core)
 
   catkin_add_gtest(test_survey_mission test/test_survey_mission.cpp test/test_main.cpp)

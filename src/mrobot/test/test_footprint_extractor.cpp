@@ -7,21 +7,11 @@
 #include "mrobot/world_model.h"
 #include "mrobot/footprint_extractor.h"
 #include "vehicle_sims/target_renderer.h"
+#include "footprint_compare.h"
 
 using namespace mrobot;
 
-namespace {
-/** Largest distance from a corner of `a` to the nearest corner of `b` [m]. */
-double cornerError(const Footprint& a, const Footprint& b) {
-  double e = 0.0;
-  for (const auto& c : a.corners()) {
-    double best = 1e18;
-    for (const auto& q : b.corners()) best = std::min(best, (c - q).norm());
-    e = std::max(e, best);
-  }
-  return e;
-}
-}  // namespace
+using vehicle_sims::test::cornerError;
 
 class Extraction : public ::testing::TestWithParam<std::tuple<double, double, double, double>> {};
 

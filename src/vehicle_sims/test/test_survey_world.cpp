@@ -11,21 +11,11 @@
 #include "vehicle_sims/floating_target.h"
 #include "vehicle_sims/footprint.h"
 #include "vehicle_sims/target_renderer.h"
+#include "footprint_compare.h"
 
 using namespace vehicle_sims;
 
-namespace {
-/** Largest distance from a corner of `a` to the nearest corner of `b` [m]. */
-double cornerError(const Footprint& a, const Footprint& b) {
-  double e = 0.0;
-  for (const auto& c : a.corners()) {
-    double best = 1e18;
-    for (const auto& q : b.corners()) best = std::min(best, (c - q).norm());
-    e = std::max(e, best);
-  }
-  return e;
-}
-}  // namespace
+using vehicle_sims::test::cornerError;
 
 TEST(Footprint, FromCornersGivesPoseAndSize) {
   const Footprint f = Footprint::fromCorners(Vec2(0, 0), Vec2(2.4, 0), Vec2(2.4, 1.4));
