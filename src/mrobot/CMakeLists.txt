@@ -162,6 +162,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_main.cpp)
   target_compile_options(test_${PROJECT_NAME}_core PRIVATE ${MROBOT_WARNINGS})
   # test/footprint_compare.h, the footprint comparison vehicle_sims' tests use too
+  #catkin_lint: ignore_once external_directory  (a test-only header of vehicle_sims' source tree; tests are never installed)
   target_include_directories(test_${PROJECT_NAME}_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../vehicle_sims/test)
   target_link_libraries(test_${PROJECT_NAME}_core ${PROJECT_NAME}_core)
 
