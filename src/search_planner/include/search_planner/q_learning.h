@@ -119,6 +119,34 @@ class QLearner {
   template <int kMoves>
   QLearningResult learn(int nx, int ny, const std::vector<double>& cell_reward, int start, int goal, LearnerRng& rng,
                         double initial_heading_rad, const std::vector<double>* reward_after);
+  // The steps of learn(), on the tables of the current call.
+  struct Episode {              // what one episode measured
+    double max_dq = 0.0;        // largest |dQ| on its greedy prefix (kValues)
+    int measured = 0;           // steps on that prefix
+    bool touched_path = false;  // it updated a row the last greedy path reads
+  };
+  struct PolicyWatch {  // kPolicy's state between episodes
+    std::vector<int>* last;
+    std::vector<int>* now;
+    bool have_last = false;
+    int quiet = 0;
+  };
+  template <int kMoves>
+  void initTables(const std::vector<double>& cell_reward, const std::vector<double>* reward_after, LearnerRng& rng);
+  template <int kMoves>
+  bool greedyPath(std::vector<int>& path);
+  template <int kMoves>
+  Episode runEpisode(int s, int stamp, LearnerRng& rng);
+  template <int kMoves>
+  bool policySettled(int episodes, bool& path_dirty, PolicyWatch& w);
+
+  struct Call {  // the constants of one learnPath() call
+    int n = 0, start = 0, goal = 0, max_steps = 0;
+    std::uint64_t explore_below = 0;  // a draw explores when (draw >> 11) < this
+    double r_max = 0.0, tie = 0.0;    // largest reward; tie tolerance of the greedy path
+    double turn0[8] = {};             // turn of each first move from the vehicle's heading
+  };
+  Call call_;
 
   QLearningConfig config_;
   std::vector<double> q_;
