@@ -140,7 +140,7 @@ install(TARGETS acoustic_channel_node ${PROJECT_NAME}_core ${PROJECT_NAME}_paths
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(t test_acoustics test_survey_range_channel test_trilateration test_particle_filter test_mission test_fault_trial test_tracking_lead)
+  foreach(t test_acoustics test_survey_range_channel test_trilateration test_particle_filter test_mission test_fault_trial test_tracking_lead test_target_tracker)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_compile_options(${t} PRIVATE ${TP_WARN})
     target_link_libraries(${t} ${PROJECT_NAME}_core ${PROJECT_NAME}_paths gtest_main)

@@ -87,6 +87,54 @@ void ParticleFilter::reinitialize(const Eigen::Vector2d& mean, double sigma_m, d
   drawJitter();
 }
 
+void ParticleFilter::reinitializeMixture(const std::vector<Eigen::Vector2d>& means, const std::vector<double>& weights,
+                                         double sigma_m, double t_s) {
+  if (means.empty() || means.size() != weights.size())
+    throw std::invalid_argument("particle_filter: reinitializeMixture needs one weight per mean (and >= 1 mean)");
+  double total = 0.0;
+  for (std::size_t k = 0; k < means.size(); ++k) {
+    if (!means[k].allFinite()) throw std::invalid_argument("particle_filter: reinitializeMixture mean is not finite");
+    require(std::isfinite(weights[k]) && weights[k] >= 0.0, "weights", weights[k], "must be finite and >= 0");
+    total += weights[k];
+  }
+  require(total > 0.0 && std::isfinite(total), "weights (sum)", total, "must be > 0");
+  require(sigma_m > 0.0 && std::isfinite(sigma_m), "sigma_m", sigma_m, "must be > 0");
+  require(std::isfinite(t_s), "t_s", t_s, "must be finite");
+  const int n = config_.num_particles;
+  drawStandardNormals();
+  // Systematic allotment: particle i goes to the component whose cumulative weight first
+  // exceeds u0 + i / N.
+  std::uniform_real_distribution<double> u01(0.0, 1.0 / n);
+  const double u0 = u01(rng_);
+  std::size_t k = 0;
+  double cum = weights[0] / total;
+  std::size_t used = 0, last = means.size();
+  for (int i = 0; i < n; ++i) {
+    const double u = u0 + static_cast<double>(i) / n;
+    while (u > cum && k + 1 < means.size()) cum += weights[++k] / total;
+    if (k != last) {
+      ++used;
+      last = k;
+    }
+    x_[i] = means[k].x() + sigma_m * nx_[i];
+    y_[i] = means[k].y() + sigma_m * ny_[i];
+  }
+  w_.setConstant(1.0 / static_cast<double>(n));
+  weights_uniform_ = true;
+  t_s_ = t_s;
+  t_applied_ = t_s;
+  initialized_ = true;
+  history_.clear();
+  velocity_.setZero();
+  velocity_known_ = false;
+  if (used == 1) {
+    force_record_ = true;
+    recordEstimate();
+    force_record_ = false;
+  }
+  drawJitter();
+}
+
 void ParticleFilter::resetVelocity() {
   applyMotion();  // the interval so far moved with the old v-hat and jitter
   history_.clear();

@@ -21,6 +21,7 @@ void TrackerConfig::validate() const {
   if (!(cycle_timeout_s > 0.0)) throw std::invalid_argument("tracker: cycle_timeout_s must be > 0");
   if (!(max_residual_sigma > 0.0)) throw std::invalid_argument("tracker: max_residual_sigma must be > 0");
   if (!(reinit_gate_sigma > 0.0)) throw std::invalid_argument("tracker: reinit_gate_sigma must be > 0");
+  if (pair_confirmations < 2) throw std::invalid_argument("tracker: pair_confirmations must be >= 2");
   if (!prior_position.allFinite()) throw std::invalid_argument("tracker: prior_position not finite");
   if (!(prior_sigma_m > 0.0)) throw std::invalid_argument("tracker: prior_sigma_m must be > 0");
   trilateration.validate();
@@ -38,6 +39,7 @@ void TargetTracker::reset(double t0_s) {
   filter_.resetVelocity();
   have_fix_ = false;
   has_pending_reinit_ = false;
+  pending_pairs_.clear();
   pending_.clear();
   stats_ = TrackerStats();
 }
@@ -126,6 +128,8 @@ void TargetTracker::fuseCycle(int cycle, double t_fuse) {
     }
   }
 
+  const bool consistent_fix = fix_ok;  // a three-range fix passed the residual test
+
   // First fix (thesis Fig. 5.2) or a fix far outside the cloud: re-initialise around it.
   if (fix_ok) {
     // The gates below look at the cloud itself (nearest particle): draw the motion since the
@@ -145,12 +149,14 @@ void TargetTracker::fuseCycle(int cycle, double t_fuse) {
       // the track (2-of-2 confirmation; the very first fix re-initialises directly).
       const double reach = config_.filter.max_speed_mps * (t_fuse - pending_reinit_t_) +
                            config_.reinit_gate_sigma * config_.trilateration.sigma_m;
-      const bool confirmed = has_pending_reinit_ && (fix.position - pending_reinit_).norm() <= reach;
+      const bool confirmed = (has_pending_reinit_ && (fix.position - pending_reinit_).norm() <= reach) ||
+                             pendingSupport(fix.position, t_fuse) > 0;
       if (first || confirmed) {
         filter_.reinitialize(fix.position, config_.filter.init_sigma_m, t_fuse);
         ++stats_.reinits;
         have_fix_ = true;
         has_pending_reinit_ = false;
+        pending_pairs_.clear();
         ++stats_.fixes;
         return;
       }
@@ -162,9 +168,22 @@ void TargetTracker::fuseCycle(int cycle, double t_fuse) {
       fix_ok = false;  // ranges mode: still fuse the ranges, but not as a fix for v-hat
     } else {
       has_pending_reinit_ = false;
+      pending_pairs_.clear();
     }
     have_fix_ = true;
   }
+
+  // Ranges mode, two or more ranges but no consistent three-range fix: their rings' pairwise
+  // intersections place the cloud as a fix would.
+  if (config_.mode == MeasurementMode::kRangeLikelihood && config_.range_pair_fixes && !consistent_fix &&
+      anchors.size() >= 2 && pairFix(reps, shift, s.heading_rad, t_fuse))
+    return;
+  // ... and until a first fix (three ranges, or a confirmed pair) the estimate is the prior, as
+  // in the trilateration mode: 1 m rings against a 300 m cloud of 1000 particles leave a few
+  // particles that happen to lie near one ring, often hundreds of metres from the target.
+  if (config_.mode == MeasurementMode::kRangeLikelihood && config_.range_pair_fixes && !have_fix_ &&
+      config_.reinit_on_first_fix)
+    return;
 
   if (config_.mode == MeasurementMode::kTrilateration) {
     if (!fix_ok) return;
@@ -175,26 +194,9 @@ void TargetTracker::fuseCycle(int cycle, double t_fuse) {
     const Eigen::ArrayXd& px = filter_.particlesX();
     const Eigen::ArrayXd& py = filter_.particlesY();
     std::vector<double> log_lik(static_cast<std::size_t>(px.size()), 0.0);
-    const double max_r = sensor_->config().max_range_m;
-    constexpr double kTwoPi = 6.283185307179586;
-    for (const auto& r : reps) {
-      const Eigen::Vector2d src = r.source_position + shift;
-      const double norm = 1.0 / (std::sqrt(kTwoPi) * r.sigma_m);
-      for (std::size_t i = 0; i < log_lik.size(); ++i) {
-        const Eigen::Index k = static_cast<Eigen::Index>(i);
-        const double d = std::hypot(px[k] - src.x(), py[k] - src.y());
-        const double aspect = aspectAngleRad(px[k], py[k], s.heading_rad, src.x(), src.y());
-        const OperatingPoint op = sensor_->detection().operatingPoint(sensor_->acoustics().activeSnrDb(d, aspect));
-        const double p_t = std::max(0.0, op.p_d - op.p_f);
-        double lik;
-        if (r.detected) {
-          const double e = (d - r.range_m) / r.sigma_m;
-          lik = p_t * norm * std::exp(-0.5 * e * e) + op.p_f / max_r;
-        } else {
-          lik = 1.0 - p_t - op.p_f;
-        }
-        log_lik[i] += std::log(std::max(lik, 1e-12));
-      }
+    for (std::size_t i = 0; i < log_lik.size(); ++i) {
+      const Eigen::Index k = static_cast<Eigen::Index>(i);
+      log_lik[i] = cycleLogLikelihood(reps, shift, s.heading_rad, px[k], py[k]);
     }
     // v-hat only from cycles with a consistent 3-range fix: range-only and miss-only updates
     // move a multimodal cloud, which the running average would mistake for target motion.
@@ -207,6 +209,168 @@ void TargetTracker::fuseCycle(int cycle, double t_fuse) {
     ++stats_.range_updates;
     if (fix_ok) ++stats_.fixes;
   }
+}
+
+double TargetTracker::cycleLogLikelihood(const std::vector<RangeReport>& reps, const Eigen::Vector2d& shift,
+                                         double heading_rad, double x, double y) const {
+  constexpr double kTwoPi = 6.283185307179586;
+  double ll = 0.0;
+  if (boundary_ != nullptr && boundary_->vertices.size() >= 3 && !boundary_->contains(Eigen::Vector2d(x, y)))
+    ll = std::log(1e-12);  // on land
+  if (!(config_.use_sensor_model && sensor_ != nullptr)) {
+    // The Gaussian + uniform clutter mixture of ParticleFilter::updateRanges (detections only).
+    const double eps = config_.filter.outlier_probability;
+    for (const auto& r : reps) {
+      if (!r.detected) continue;
+      const Eigen::Vector2d src = r.source_position + shift;
+      const double e = (std::hypot(x - src.x(), y - src.y()) - r.range_m) / r.sigma_m;
+      ll += std::log((1.0 - eps) / (std::sqrt(kTwoPi) * r.sigma_m) * std::exp(-0.5 * e * e) +
+                     eps / config_.filter.outlier_extent_m + 1e-300);
+    }
+    return ll;
+  }
+  const double max_r = sensor_->config().max_range_m;
+  for (const auto& r : reps) {
+    const Eigen::Vector2d src = r.source_position + shift;
+    const double norm = 1.0 / (std::sqrt(kTwoPi) * r.sigma_m);
+    const double d = std::hypot(x - src.x(), y - src.y());
+    const double aspect = aspectAngleRad(x, y, heading_rad, src.x(), src.y());
+    const OperatingPoint op = sensor_->detection().operatingPoint(sensor_->acoustics().activeSnrDb(d, aspect));
+    const double p_t = std::max(0.0, op.p_d - op.p_f);
+    double lik;
+    if (r.detected) {
+      const double e = (d - r.range_m) / r.sigma_m;
+      lik = p_t * norm * std::exp(-0.5 * e * e) + op.p_f / max_r;
+    } else {
+      lik = 1.0 - p_t - op.p_f;
+    }
+    ll += std::log(std::max(lik, 1e-12));
+  }
+  return ll;
+}
+
+int TargetTracker::pendingSupport(const Eigen::Vector2d& p, double t_fuse) const {
+  const double dt = t_fuse - pending_pairs_t_;
+  if (pending_pairs_.empty() || dt > 3.0 * config_.cycle_timeout_s) return 0;
+  const double reach = config_.filter.max_speed_mps * dt + config_.reinit_gate_sigma * config_.trilateration.sigma_m;
+  int best = 0;
+  for (const auto& q : pending_pairs_)
+    if ((p - q.position).norm() <= reach) best = std::max(best, q.support);
+  return best;
+}
+
+bool TargetTracker::pairFix(const std::vector<RangeReport>& reps, const Eigen::Vector2d& shift, double heading_rad,
+                            double t_fuse) {
+  struct Candidate {
+    Eigen::Vector2d position;
+    Eigen::Matrix2d covariance;
+    double log_mass = 0.0;
+    std::size_t pair = 0;  ///< which pair of rings (its two solutions are mirror images)
+  };
+  std::vector<const RangeReport*> det;
+  for (const auto& r : reps)
+    if (r.detected) det.push_back(&r);
+  std::vector<Candidate> cands;
+  std::size_t pair = 0;
+  for (std::size_t a = 0; a < det.size(); ++a) {
+    for (std::size_t b = a + 1; b < det.size(); ++b, ++pair) {
+      for (const auto& p : ringIntersections(det[a]->source_position + shift, det[a]->range_m,
+                                             det[b]->source_position + shift, det[b]->range_m, config_.trilateration))
+        if (boundary_ == nullptr || boundary_->vertices.size() < 3 || boundary_->contains(p.position))
+          cands.push_back({p.position, p.covariance, 0.0, pair});  // not on land
+    }
+  }
+  if (cands.empty()) return false;
+  // The gates below look at the cloud itself, as for a three-range fix.
+  filter_.applyMotion();
+  const double gate = config_.reinit_gate_sigma;
+  const double init_var = config_.filter.init_sigma_m * config_.filter.init_sigma_m;
+  auto sigmaOf = [&](const Candidate& c) { return std::sqrt(c.covariance.eigenvalues().real().maxCoeff() + init_var); };
+  // Before the first fix the cloud is the prior: a pair's candidates start it once the next
+  // cycle's confirm them (2-of-2, as a far three-range fix); later, a chain of
+  // pair_confirmations far cycles re-draws it (one false-alarm ring per cycle crosses a true
+  // ring somewhere, so a lone far pair is weak evidence).
+  const bool first = !have_fix_ && config_.reinit_on_first_fix;
+  const int needed = first ? 2 : config_.pair_confirmations;
+  {
+    // Explained: some candidate inside the cloud's Gaussian gate with a particle near it.
+    for (const auto& c : cands) {
+      if (first) break;
+      if (filter_.mahalanobis2(c.position, c.covariance) <= gate * gate &&
+          filter_.nearestParticleDistance(c.position) <= gate * sigmaOf(c)) {
+        pending_pairs_.clear();
+        has_pending_reinit_ = false;
+        return false;
+      }
+    }
+    // Every candidate is far from the cloud: a false alarm among the ranges, or a lost cloud.
+    // Re-draw only when a chain of far cycles (or a far three-range fix) confirms some.
+    std::vector<Candidate> confirmed;
+    std::vector<PendingCandidate> next;
+    const double reach_fix =
+        config_.filter.max_speed_mps * (t_fuse - pending_reinit_t_) + gate * config_.trilateration.sigma_m;
+    for (const auto& c : cands) {
+      int support = 1 + pendingSupport(c.position, t_fuse);
+      if (has_pending_reinit_ && t_fuse - pending_reinit_t_ <= 3.0 * config_.cycle_timeout_s &&
+          (c.position - pending_reinit_).norm() <= reach_fix)
+        support = std::max(support, needed);
+      if (support >= needed) confirmed.push_back(c);
+      next.push_back({c.position, support});
+    }
+    if (confirmed.empty()) {
+      pending_pairs_.swap(next);
+      pending_pairs_t_ = t_fuse;
+      return false;
+    }
+    cands.swap(confirmed);
+  }
+  // Posterior mass of each candidate (Laplace): the cycle's likelihood at it x the cloud's
+  // Gaussian prior predictive there x sqrt(det) of its covariance.
+  const TrackerState s = filter_.state();
+  for (auto& c : cands) {
+    const Eigen::Matrix2d p = s.position_covariance + c.covariance + init_var * Eigen::Matrix2d::Identity();
+    const Eigen::Vector2d d = c.position - s.position;
+    const Eigen::LDLT<Eigen::Matrix2d> ldlt(p);
+    c.log_mass = cycleLogLikelihood(reps, shift, heading_rad, c.position.x(), c.position.y()) -
+                 0.5 * d.dot(ldlt.solve(d)) - 0.5 * std::log(p.determinant()) +
+                 0.5 * std::log(c.covariance.determinant());
+  }
+  std::stable_sort(cands.begin(), cands.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.log_mass > b.log_mass; });
+  // The same point from several pairs (three consistent rings of a degenerate geometry): once.
+  // A pair's own two solutions are both kept however close (near-collinear sources): which
+  // one is the target is for the later cycles to tell.
+  std::vector<Eigen::Vector2d> means;
+  std::vector<double> log_w;
+  std::vector<std::size_t> pairs;
+  for (const auto& c : cands) {
+    bool dup = false;
+    for (std::size_t k = 0; k < means.size(); ++k)
+      dup = dup || (pairs[k] != c.pair && (c.position - means[k]).norm() <= gate * sigmaOf(c));
+    if (dup) continue;
+    means.push_back(c.position);
+    log_w.push_back(c.log_mass);
+    pairs.push_back(c.pair);
+  }
+  // Components below one particle's share are dropped (they would get 0 or 1 particle).
+  std::vector<double> w;
+  std::vector<Eigen::Vector2d> kept;
+  double total = 0.0;
+  for (double l : log_w) total += std::exp(l - log_w.front());
+  for (std::size_t k = 0; k < means.size(); ++k) {
+    const double wk = std::exp(log_w[k] - log_w.front()) / total;
+    if (k == 0 || wk >= 1.0 / config_.filter.num_particles) {
+      kept.push_back(means[k]);
+      w.push_back(wk);
+    }
+  }
+  filter_.reinitializeMixture(kept, w, config_.filter.init_sigma_m, t_fuse);
+  ++stats_.reinits;
+  ++stats_.pair_reinits;
+  have_fix_ = true;
+  has_pending_reinit_ = false;
+  pending_pairs_.clear();
+  return true;
 }
 
 }  // namespace tracking_planner

@@ -83,6 +83,7 @@ TrackingLead::TrackingLead(const MissionConfig& config, std::uint64_t seed, std:
   // The ranges mode evaluates the same sonar equation + ROC per particle that the channel
   // simulates (both harnesses: the sensor model belongs to the lead, not to the world).
   tracker_.setSensorModel(&sensor_model_);
+  tracker_.setBoundary(&config_.boundary);  // ranges mode: the target is in the basin
   policy_->reset(deriveSeed(seed, SeedStream::kPolicyReset));
 }
 

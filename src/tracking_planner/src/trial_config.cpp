@@ -132,10 +132,10 @@ void applyChannel(const YAML::Node& n, ChannelConfig& c, const std::string& w) {
 }
 
 void applyTracker(const YAML::Node& n, TrackerConfig& c, const std::string& w) {
-  checkKeys(
-      n, w,
-      {"mode", "expected_reports", "cycle_timeout_s", "compensate_delay", "max_residual_sigma", "reinit_gate_sigma",
-       "prior_position", "prior_sigma_m", "reinit_on_first_fix", "use_sensor_model", "trilateration", "filter"});
+  checkKeys(n, w,
+            {"mode", "expected_reports", "cycle_timeout_s", "compensate_delay", "max_residual_sigma",
+             "reinit_gate_sigma", "prior_position", "prior_sigma_m", "reinit_on_first_fix", "use_sensor_model",
+             "range_pair_fixes", "pair_confirmations", "trilateration", "filter"});
   if (n && n["mode"]) c.mode = measurementModeFromString(n["mode"].as<std::string>());
   get(n, "expected_reports", c.expected_reports, w);
   get(n, "cycle_timeout_s", c.cycle_timeout_s, w);
@@ -146,6 +146,8 @@ void applyTracker(const YAML::Node& n, TrackerConfig& c, const std::string& w) {
   get(n, "prior_sigma_m", c.prior_sigma_m, w);
   get(n, "reinit_on_first_fix", c.reinit_on_first_fix, w);
   get(n, "use_sensor_model", c.use_sensor_model, w);
+  get(n, "range_pair_fixes", c.range_pair_fixes, w);
+  get(n, "pair_confirmations", c.pair_confirmations, w);
   if (n && n["trilateration"]) {
     const YAML::Node t = n["trilateration"];
     const std::string wt = w + ".trilateration";
@@ -319,6 +321,8 @@ std::string dumpMissionConfig(const MissionConfig& c) {
   d.real("prior_sigma_m", t.prior_sigma_m);
   d.boolean("reinit_on_first_fix", t.reinit_on_first_fix);
   d.boolean("use_sensor_model", t.use_sensor_model);
+  d.boolean("range_pair_fixes", t.range_pair_fixes);
+  d.integer("pair_confirmations", t.pair_confirmations);
   d.begin("trilateration");
   d.real("max_gdop", t.trilateration.max_gdop);
   d.real("min_condition", t.trilateration.min_condition);

@@ -1,6 +1,7 @@
 #include "tracking_planner/trilateration.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -120,6 +121,44 @@ TrilaterationResult trilaterate(const std::vector<Eigen::Vector2d>& anchors, con
   }
   res.status = TrilaterationStatus::kOk;
   return res;
+}
+
+std::vector<TrilaterationResult> ringIntersections(const Eigen::Vector2d& anchor_a, double range_a,
+                                                   const Eigen::Vector2d& anchor_b, double range_b,
+                                                   const TrilaterationOptions& options) {
+  options.validate();
+  if (!anchor_a.allFinite() || !anchor_b.allFinite())
+    throw std::invalid_argument("ringIntersections: an anchor is not finite");
+  if (!std::isfinite(range_a) || range_a < 0.0 || !std::isfinite(range_b) || range_b < 0.0)
+    throw std::invalid_argument("ringIntersections: ranges must be finite and >= 0");
+  std::vector<TrilaterationResult> out;
+  const Eigen::Vector2d ab = anchor_b - anchor_a;
+  const double d = ab.norm();
+  if (!(d > 1e-9) || d > range_a + range_b || d < std::abs(range_a - range_b)) return out;
+  // Along the baseline from a: (d^2 + r_a^2 - r_b^2) / 2d; across it: +-h.
+  const Eigen::Vector2d u = ab / d;
+  const Eigen::Vector2d n(-u.y(), u.x());
+  const double along = (d * d + range_a * range_a - range_b * range_b) / (2.0 * d);
+  const double h = std::sqrt(std::max(0.0, range_a * range_a - along * along));
+  for (double sgn : {1.0, -1.0}) {
+    TrilaterationResult r;
+    r.position = anchor_a + along * u + sgn * h * n;
+    Eigen::Matrix2d j;
+    const Eigen::Vector2d da = r.position - anchor_a, db = r.position - anchor_b;
+    if (!(da.norm() > 1e-9) || !(db.norm() > 1e-9)) return {};
+    j.row(0) = (da / da.norm()).transpose();
+    j.row(1) = (db / db.norm()).transpose();
+    const Eigen::Matrix2d jtj = j.transpose() * j;
+    if (!(std::abs(jtj.determinant()) > 1e-12)) return {};
+    const Eigen::Matrix2d inv = jtj.inverse();
+    r.gdop = std::sqrt(inv.trace());
+    if (!(r.gdop <= options.max_gdop)) return {};
+    r.covariance = options.sigma_m * options.sigma_m * inv;
+    r.residual_rms_m = 0.0;
+    r.status = TrilaterationStatus::kOk;
+    out.push_back(r);
+  }
+  return out;
 }
 
 }  // namespace tracking_planner

@@ -74,6 +74,18 @@ class ParticleFilter {
    * jump itself is never taken as motion (it would be, at up to max_speed, after a wrong fix).
    */
   void reinitialize(const Eigen::Vector2d& mean, double sigma_m, double t_s);
+  /**
+   * Re-draw the cloud from a mixture of isotropic Gaussians N(means[k], sigma_m^2 I) with
+   * weights `weights` (normalised here) at `t_s`, e.g. the two mirror solutions of a pair of
+   * ranges: the particles are allotted to the components by systematic sampling on the weights
+   * (so a component of weight w gets w N particles, +-1), then drawn around them; equal
+   * weights. The velocity history restarts as in reinitialize(); the new estimate enters it
+   * only when a single component is drawn (the mean of several is no position of the target).
+   * @throws std::invalid_argument for empty or mismatched lists, a non-finite mean, a negative
+   *         or non-finite weight, weights summing to 0, or sigma_m <= 0
+   */
+  void reinitializeMixture(const std::vector<Eigen::Vector2d>& means, const std::vector<double>& weights,
+                           double sigma_m, double t_s);
   /** Clear the velocity history (running averages restart from zero speed). */
   void resetVelocity();
   bool initialized() const { return initialized_; }

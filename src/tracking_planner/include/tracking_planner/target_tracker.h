@@ -15,6 +15,7 @@
 #include "tracking_planner/acoustic_channel.h"
 #include "tracking_planner/particle_filter.h"
 #include "tracking_planner/trilateration.h"
+#include "tracking_planner/world.h"
 
 namespace tracking_planner {
 
@@ -59,6 +60,26 @@ struct TrackerConfig {
    * information), P_t = P_D - P_F. false: Gaussian + uniform clutter mixture.
    */
   bool use_sensor_model = true;
+  /**
+   * Ranges mode: a cycle with two or more detected ranges but no consistent three-range fix
+   * gives the intersection points of each pair of its rings (a pair's two solutions, mirror
+   * images about the line through its sources; ringIntersections). They place the cloud as a
+   * three-range fix does: around them at the first fix, and again when no particle explains any
+   * of them in pair_confirmations consecutive such cycles, each candidate within reach at max
+   * speed of one of the cycle before (a far three-range fix counts as a confirmed link). The
+   * cloud is re-drawn over the confirmed candidates (deduplicated), each weighted by
+   * its posterior mass: the cycle's likelihood there (sensor model, misses included) x the
+   * cloud's Gaussian prior x sqrt(det of its covariance). false: two-range cycles only ever
+   * weight the particles, so a cloud that misses the rings' intersection (a 300 m prior
+   * cloud against 1 m rings, one ring taken for a false alarm) stays lost until a three-range
+   * fix.
+   */
+  bool range_pair_fixes = true;
+  /** Far two-range candidates re-initialise after this many consecutive far cycles that chain
+   *  (>= 2): one cycle's ring of a false alarm crosses a true ring anywhere, a chain of them
+   *  rarely stays within reach. Links (and a far three-range fix) older than 3 cycle_timeout_s
+   *  lapse. */
+  int pair_confirmations = 3;
   TrilaterationOptions trilateration;
   ParticleFilterConfig filter;
   void validate() const;
@@ -67,6 +88,7 @@ struct TrackerConfig {
 /** Counters of what the tracker did with the reports. */
 struct TrackerStats {
   int reports = 0, detections = 0, cycles = 0, fixes = 0, degenerate = 0, rejected = 0, range_updates = 0, reinits = 0;
+  int pair_reinits = 0;  ///< of the reinits, those placed on two-range candidates (ranges mode)
 };
 
 class TargetTracker {
@@ -77,6 +99,12 @@ class TargetTracker {
    * channel). Not owned; must outlive the tracker; null disables it.
    */
   void setSensorModel(const AcousticChannel* channel) { sensor_ = channel; }
+  /**
+   * The water the target moves in (ranges mode): a particle or two-range candidate outside it
+   * gets the likelihood floor (1e-12) once per cycle, so a mirror solution that walks out of
+   * the basin dies. Not owned; must outlive the tracker; null or fewer than 3 vertices: none.
+   */
+  void setBoundary(const Polygon* boundary) { boundary_ = boundary; }
   /** Start from the prior at time t0 [s]. */
   void reset(double t0_s);
   /** Queue a delivered report (any order); processed by advanceTo(). */
@@ -99,13 +127,32 @@ class TargetTracker {
 
  private:
   void fuseCycle(int cycle, double t_fuse);
+  /**
+   * The two-range position candidates of a cycle without a consistent three-range fix (see
+   * TrackerConfig::range_pair_fixes): re-initialises the cloud over them and returns true, or
+   * returns false (the cloud explains one of them, or a far candidate awaits confirmation).
+   */
+  bool pairFix(const std::vector<RangeReport>& reps, const Eigen::Vector2d& shift, double heading_rad, double t_fuse);
+  /** log p(reports | target at x) with the sensor model (detections and misses). */
+  double cycleLogLikelihood(const std::vector<RangeReport>& reps, const Eigen::Vector2d& shift, double heading_rad,
+                            double x, double y) const;
+  /** The longest chain of far pair candidates (0: none) that ends within reach of `p`
+   *  (at max speed since it was pending), among those not lapsed. */
+  int pendingSupport(const Eigen::Vector2d& p, double t_fuse) const;
   TrackerConfig config_;
   ParticleFilter filter_;
   bool have_fix_ = false;
   bool has_pending_reinit_ = false;
   Eigen::Vector2d pending_reinit_ = Eigen::Vector2d::Zero();
   double pending_reinit_t_ = 0.0;
+  struct PendingCandidate {
+    Eigen::Vector2d position;
+    int support = 1;  ///< consecutive far cycles chaining to it
+  };
+  std::vector<PendingCandidate> pending_pairs_;  ///< far two-range candidates awaiting confirmation
+  double pending_pairs_t_ = 0.0;
   const AcousticChannel* sensor_ = nullptr;
+  const Polygon* boundary_ = nullptr;
   std::map<int, std::vector<RangeReport>> pending_;
   TrackerStats stats_;
 };

@@ -49,4 +49,18 @@ struct TrilaterationResult {
 TrilaterationResult trilaterate(const std::vector<Eigen::Vector2d>& anchors, const std::vector<double>& ranges,
                                 const TrilaterationOptions& options = TrilaterationOptions());
 
+/**
+ * The intersection points of two range rings: the two position solutions of two ranges, mirror
+ * images of each other about the line through the anchors. Each point comes with its
+ * covariance sigma^2 (J^T J)^-1 (J = the unit vectors from the anchors to the point) and GDOP;
+ * points whose GDOP exceeds options.max_gdop (near-tangent rings: the target near the line
+ * through the anchors, where the two solutions merge) are left out, as are rings that do not
+ * meet (|r_a - r_b| > d or r_a + r_b < d, d the anchor distance) or coincident anchors.
+ * @return 0 or 2 results, each with status kOk and residual 0
+ * @throws std::invalid_argument for a non-finite anchor or a non-finite / negative range
+ */
+std::vector<TrilaterationResult> ringIntersections(const Eigen::Vector2d& anchor_a, double range_a,
+                                                   const Eigen::Vector2d& anchor_b, double range_b,
+                                                   const TrilaterationOptions& options = TrilaterationOptions());
+
 }  // namespace tracking_planner
