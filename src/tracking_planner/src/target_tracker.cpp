@@ -249,13 +249,13 @@ double TargetTracker::cycleLogLikelihood(const std::vector<RangeReport>& reps, c
   return ll;
 }
 
-int TargetTracker::pendingSupport(const Eigen::Vector2d& p, double t_fuse) const {
+int TargetTracker::pendingSupport(const Eigen::Vector2d& p, double t_fuse, long sources) const {
   const double dt = t_fuse - pending_pairs_t_;
   if (pending_pairs_.empty() || dt > 3.0 * config_.cycle_timeout_s) return 0;
   const double reach = config_.filter.max_speed_mps * dt + config_.reinit_gate_sigma * config_.trilateration.sigma_m;
   int best = 0;
   for (const auto& q : pending_pairs_)
-    if ((p - q.position).norm() <= reach) best = std::max(best, q.support);
+    if ((sources < 0 || q.sources == sources) && (p - q.position).norm() <= reach) best = std::max(best, q.support);
   return best;
 }
 
@@ -266,6 +266,7 @@ bool TargetTracker::pairFix(const std::vector<RangeReport>& reps, const Eigen::V
     Eigen::Matrix2d covariance;
     double log_mass = 0.0;
     std::size_t pair = 0;  ///< which pair of rings (its two solutions are mirror images)
+    long sources = 0;      ///< which pair of sensors (a * 2^20 + b)
   };
   std::vector<const RangeReport*> det;
   for (const auto& r : reps)
@@ -277,7 +278,8 @@ bool TargetTracker::pairFix(const std::vector<RangeReport>& reps, const Eigen::V
       for (const auto& p : ringIntersections(det[a]->source_position + shift, det[a]->range_m,
                                              det[b]->source_position + shift, det[b]->range_m, config_.trilateration))
         if (boundary_ == nullptr || boundary_->vertices.size() < 3 || boundary_->contains(p.position))
-          cands.push_back({p.position, p.covariance, 0.0, pair});  // not on land
+          cands.push_back({p.position, p.covariance, 0.0, pair,
+                           static_cast<long>(det[a]->source) * (1L << 20) + det[b]->source});  // not on land
     }
   }
   if (cands.empty()) return false;
@@ -310,12 +312,14 @@ bool TargetTracker::pairFix(const std::vector<RangeReport>& reps, const Eigen::V
     const double reach_fix =
         config_.filter.max_speed_mps * (t_fuse - pending_reinit_t_) + gate * config_.trilateration.sigma_m;
     for (const auto& c : cands) {
-      int support = 1 + pendingSupport(c.position, t_fuse);
+      // A chain links the same two sensors' rings: false-alarm rings crossing one true ring
+      // (every far cycle's candidates lie on it) would otherwise chain by chance.
+      int support = 1 + pendingSupport(c.position, t_fuse, c.sources);
       if (has_pending_reinit_ && t_fuse - pending_reinit_t_ <= 3.0 * config_.cycle_timeout_s &&
           (c.position - pending_reinit_).norm() <= reach_fix)
         support = std::max(support, needed);
       if (support >= needed) confirmed.push_back(c);
-      next.push_back({c.position, support});
+      next.push_back({c.position, support, c.sources});
     }
     if (confirmed.empty()) {
       pending_pairs_.swap(next);

@@ -66,7 +66,8 @@ struct TrackerConfig {
    * images about the line through its sources; ringIntersections). They place the cloud as a
    * three-range fix does: around them at the first fix, and again when no particle explains any
    * of them in pair_confirmations consecutive such cycles, each candidate within reach at max
-   * speed of one of the cycle before (a far three-range fix counts as a confirmed link). The
+   * speed of one of the same two sensors' in the cycle before (a far three-range fix counts as
+   * a confirmed link). The
    * cloud is re-drawn over the confirmed candidates (deduplicated), each weighted by
    * its posterior mass: the cycle's likelihood there (sensor model, misses included) x the
    * cloud's Gaussian prior x sqrt(det of its covariance). false: two-range cycles only ever
@@ -137,8 +138,9 @@ class TargetTracker {
   double cycleLogLikelihood(const std::vector<RangeReport>& reps, const Eigen::Vector2d& shift, double heading_rad,
                             double x, double y) const;
   /** The longest chain of far pair candidates (0: none) that ends within reach of `p`
-   *  (at max speed since it was pending), among those not lapsed. */
-  int pendingSupport(const Eigen::Vector2d& p, double t_fuse) const;
+   *  (at max speed since it was pending), among those not lapsed; with `sources` >= 0 only
+   *  the candidates of that pair of sensors (a chain is one pair's rings, cycle after cycle). */
+  int pendingSupport(const Eigen::Vector2d& p, double t_fuse, long sources = -1) const;
   TrackerConfig config_;
   ParticleFilter filter_;
   bool have_fix_ = false;
@@ -147,7 +149,8 @@ class TargetTracker {
   double pending_reinit_t_ = 0.0;
   struct PendingCandidate {
     Eigen::Vector2d position;
-    int support = 1;  ///< consecutive far cycles chaining to it
+    int support = 1;   ///< consecutive far cycles chaining to it
+    long sources = 0;  ///< the pair of sensors whose rings gave it (a * 2^20 + b)
   };
   std::vector<PendingCandidate> pending_pairs_;  ///< far two-range candidates awaiting confirmation
   double pending_pairs_t_ = 0.0;
