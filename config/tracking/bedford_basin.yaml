@@ -87,6 +87,8 @@ defaults:
     prior_sigma_m: 300.0
     reinit_on_first_fix: true
     use_sensor_model: true       # ranges mode: detection probabilities + misses in the likelihood
+    range_pair_fixes: true       # ranges mode: a two-range cycle gives both ring intersections as candidates
+    pair_confirmations: 3        # ranges mode: chained far cycles that re-draw a lost cloud (>= 2)
     trilateration:
       max_gdop: 20.0
     filter:
