@@ -87,6 +87,207 @@ struct Problem {
   }
 };
 
+using QTable = std::vector<double>;  // Q(s, a) at s * kNumActions + a
+
+double qValue(const QTable& Q, std::size_t s, int a) { return Q[s * kNumActions + static_cast<std::size_t>(a)]; }
+
+// Index (into acts) of the first of the n allowed actions with the largest Q(s, a).
+int greedyChoice(const QTable& Q, std::size_t s, int n, const std::array<int, kNumActions>& acts) {
+  int best = 0;
+  for (int i = 1; i < n; ++i) {
+    if (qValue(Q, s, acts[static_cast<std::size_t>(i)]) > qValue(Q, s, acts[static_cast<std::size_t>(best)])) {
+      best = i;
+    }
+  }
+  return best;
+}
+
+// All payout maps share one grid; the goal is on it; the UUV position is finite.
+void checkPlanInputs(const std::vector<PayoutMap>& maps, const Eigen::Vector2d& uuv_position_m, const CellIndex& goal) {
+  require(!maps.empty(), "maps must not be empty");
+  const MapGrid& grid = maps.front().grid;
+  for (const auto& m : maps) {
+    require(m.grid.nx == grid.nx && m.grid.ny == grid.ny && m.grid.origin_m == grid.origin_m &&
+                m.grid.cell_size_m == grid.cell_size_m && m.payout_bits.size() == grid.size(),
+            "all payout maps must share one grid");
+  }
+  require(grid.contains(goal), "goal cell off the grid");
+  require(std::isfinite(uuv_position_m.x()) && std::isfinite(uuv_position_m.y()), "non-finite UUV position");
+}
+
+Problem makeProblem(const std::vector<PayoutMap>& maps, const Eigen::Vector2d& uuv_position_m, const CellIndex& goal,
+                    const QLearningConfig& config) {
+  const MapGrid& grid = maps.front().grid;
+  Problem P;
+  P.maps = &maps;
+  P.grid = grid;
+  P.levels = static_cast<int>(maps.size());
+  P.blocked.resize(maps.size());
+  for (std::size_t l = 0; l < maps.size(); ++l) {
+    P.blocked[l].assign(grid.size(), 0);
+    for (std::size_t k = 0; k < grid.size(); ++k) {
+      P.blocked[l][k] = maps[l].insideStandoff(grid.cell(k)) ? 1 : 0;
+    }
+  }
+  const PayoutMap& final_map = maps.back();
+  P.dist = geodesicDistanceToGoal(final_map, goal, kStandoffCostFactor);
+  P.start = grid.linear(grid.nearestCell(uuv_position_m));  // Sec. 5.1.3: clamp to the nearest cell
+  P.goal = grid.linear(goal);
+  P.goal_reward = config.reward_gain * final_map.payout_bits[P.goal];
+  P.max_steps = config.max_steps_per_episode > 0 ? config.max_steps_per_episode : 4 * (grid.nx + grid.ny);
+  return P;
+}
+
+// R(s, a, l): payout of the cell entered (the goal's reward at the goal) plus the progress shaping term.
+double reward(const Problem& P, double beta, std::size_t s, std::size_t sn, int li) {
+  const double progress = beta * (P.dist[s] - P.dist[sn]);
+  if (sn == P.goal) {
+    return P.goal_reward + progress;
+  }
+  return (*P.maps)[static_cast<std::size_t>(li)].payout_bits[sn] + progress;
+}
+
+// Greedy rollout of the current Q-table into path; returns true if it reaches the goal.
+bool greedyRollout(const Problem& P, const QTable& Q, bool forbid, std::vector<std::size_t>& path) {
+  std::array<int, kNumActions> acts{};
+  std::array<std::size_t, kNumActions> next{};
+  path.assign(1, P.start);
+  std::vector<std::uint8_t> visited(P.grid.size(), 0);
+  visited[P.start] = 1;
+  std::size_t s = P.start;
+  for (int t = 1; t <= P.max_steps; ++t) {
+    if (s == P.goal) {
+      return true;
+    }
+    const int n = P.allowedActions(s, P.levelIndex(t), forbid, acts, next);
+    s = next[static_cast<std::size_t>(greedyChoice(Q, s, n, acts))];
+    path.push_back(s);
+    if (visited[s]) {
+      return false;  // the deterministic greedy policy cycles
+    }
+    visited[s] = 1;
+  }
+  return s == P.goal;
+}
+
+// max_a' Q(s', a') over the actions allowed at s' when moving at look-ahead step t.
+double maxAllowedQ(const Problem& P, const QTable& Q, bool forbid, std::size_t sn, int t) {
+  std::array<int, kNumActions> acts2{};
+  std::array<std::size_t, kNumActions> next2{};
+  const int n2 = P.allowedActions(sn, P.levelIndex(t), forbid, acts2, next2);
+  double qmax = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n2; ++i) {
+    qmax = std::max(qmax, qValue(Q, sn, acts2[static_cast<std::size_t>(i)]));
+  }
+  return qmax;
+}
+
+// One epsilon-greedy episode of Algorithm 3 from the start cell, updating Q by Eq. 4.32.
+void runEpisode(const Problem& P, const QLearningConfig& config, QTable& Q, std::mt19937_64& rng,
+                std::uniform_real_distribution<double>& unit) {
+  const bool forbid = config.forbid_standoff;
+  std::array<int, kNumActions> acts{};
+  std::array<std::size_t, kNumActions> next{};
+  std::size_t s = P.start;  // "start in state s"; l = L_1
+  for (int t = 1; t <= P.max_steps && s != P.goal; ++t) {
+    const int li = P.levelIndex(t);
+    const int n = P.allowedActions(s, li, forbid, acts, next);
+    int choice = 0;
+    if (unit(rng) < config.epsilon) {
+      choice = std::uniform_int_distribution<int>(0, n - 1)(rng);  // exploration
+    } else {
+      choice = greedyChoice(Q, s, n, acts);  // exploitation: argmax_a Q(s, a)
+    }
+    const int a = acts[static_cast<std::size_t>(choice)];
+    const std::size_t sn = next[static_cast<std::size_t>(choice)];
+    const double r = reward(P, config.progress_reward_bits, s, sn, li);  // r <- R(s, a, l)
+    double target = r;
+    if (sn != P.goal) {
+      target += config.gamma * maxAllowedQ(P, Q, forbid, sn, t + 1);
+    }
+    double& q = Q[s * kNumActions + static_cast<std::size_t>(a)];
+    q = (1.0 - config.alpha) * q + config.alpha * target;  // Eq. 4.32
+    s = sn;                                                // s <- s'; l <- l + 1
+  }
+}
+
+// Learns Q from a random start table until the greedy path is stable over stable_checks
+// checks (or max_episodes); sets result.episodes and result.converged.
+QTable learnQ(const Problem& P, const QLearningConfig& config, std::mt19937_64& rng, UuvPath& result) {
+  std::uniform_real_distribution<double> init(0.0, config.q_init_max);
+  QTable Q(P.grid.size() * kNumActions);
+  for (double& q : Q) {
+    q = init(rng);  // "initialize Q : S x A randomly"
+  }
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::size_t> prev_path;
+  std::vector<std::size_t> cur_path;
+  int stable = 0;
+  int episode = 0;
+  for (; episode < config.max_episodes && !result.converged; ++episode) {
+    runEpisode(P, config, Q, rng, unit);
+    const int done = episode + 1;
+    if (done >= config.min_episodes && done % config.check_interval == 0) {
+      if (greedyRollout(P, Q, config.forbid_standoff, cur_path)) {
+        stable = (cur_path == prev_path) ? stable + 1 : 1;
+        prev_path = cur_path;
+        result.converged = stable >= config.stable_checks;
+      } else {
+        stable = 0;
+        prev_path.clear();
+      }
+    }
+  }
+  result.episodes = episode;
+  return Q;
+}
+
+// Cuts the cycle (if any) off a failed greedy path and completes it to the goal by steepest
+// descent of the geodesic distance.
+void completeByDescent(const Problem& P, std::vector<std::size_t>& path) {
+  auto first = std::find(path.begin(), path.end(), path.back());
+  path.erase(first + 1, path.end());
+  std::size_t s = path.back();
+  while (s != P.goal) {
+    std::size_t best = s;
+    for (int a = 0; a < kNumActions; ++a) {
+      std::size_t sn = 0;
+      if (P.neighbour(s, a, sn) && P.dist[sn] < P.dist[best]) {
+        best = sn;
+      }
+    }
+    if (best == s) {
+      break;  // cannot happen on a connected grid; guard against an infinite loop
+    }
+    s = best;
+    path.push_back(s);
+  }
+}
+
+// Fills result's cells, collected payout and waypoints from the linear-index path.
+void describePath(const Problem& P, const Eigen::Vector2d& uuv_position_m, const std::vector<std::size_t>& path,
+                  UuvPath& result) {
+  const MapGrid& grid = P.grid;
+  const std::vector<PayoutMap>& maps = *P.maps;
+  result.cells.reserve(path.size());
+  for (std::size_t k : path) {
+    result.cells.push_back(grid.cell(k));
+  }
+  for (std::size_t t = 1; t < path.size(); ++t) {
+    result.collected_payout_bits +=
+        maps[static_cast<std::size_t>(P.levelIndex(static_cast<int>(t)))].payout_bits[path[t]];
+  }
+  const bool on_map = (uuv_position_m - grid.origin_m).minCoeff() >= 0.0 &&
+                      uuv_position_m.x() < grid.origin_m.x() + grid.nx * grid.cell_size_m &&
+                      uuv_position_m.y() < grid.origin_m.y() + grid.ny * grid.cell_size_m;
+  for (std::size_t t = on_map ? 1 : 0; t < path.size(); ++t) {
+    result.waypoints_m.push_back(grid.cellCenter(grid.cell(path[t])));
+  }
+  if (result.waypoints_m.empty()) {
+    result.waypoints_m.push_back(grid.cellCenter(result.goal));  // already at the goal: hold it
+  }
+}
+
 }  // namespace
 
 void QLearningConfig::validate() const {
@@ -163,185 +364,24 @@ std::vector<UuvPath> MultiQLearningPlanner::plan(const std::vector<PayoutMap>& m
 
 UuvPath MultiQLearningPlanner::planOne(const std::vector<PayoutMap>& maps, const Eigen::Vector2d& uuv_position_m,
                                        const CellIndex& goal, std::mt19937_64& rng) const {
-  require(!maps.empty(), "maps must not be empty");
-  const MapGrid& grid = maps.front().grid;
-  for (const auto& m : maps) {
-    require(m.grid.nx == grid.nx && m.grid.ny == grid.ny && m.grid.origin_m == grid.origin_m &&
-                m.grid.cell_size_m == grid.cell_size_m && m.payout_bits.size() == grid.size(),
-            "all payout maps must share one grid");
-  }
-  require(grid.contains(goal), "goal cell off the grid");
-  require(std::isfinite(uuv_position_m.x()) && std::isfinite(uuv_position_m.y()), "non-finite UUV position");
-
-  Problem P;
-  P.maps = &maps;
-  P.grid = grid;
-  P.levels = static_cast<int>(maps.size());
-  P.blocked.resize(maps.size());
-  for (std::size_t l = 0; l < maps.size(); ++l) {
-    P.blocked[l].assign(grid.size(), 0);
-    for (std::size_t k = 0; k < grid.size(); ++k) {
-      P.blocked[l][k] = maps[l].insideStandoff(grid.cell(k)) ? 1 : 0;
-    }
-  }
-  const PayoutMap& final_map = maps.back();
-  P.dist = geodesicDistanceToGoal(final_map, goal, kStandoffCostFactor);
-  const CellIndex start_cell = grid.nearestCell(uuv_position_m);  // Sec. 5.1.3: clamp to the nearest cell
-  P.start = grid.linear(start_cell);
-  P.goal = grid.linear(goal);
-  P.goal_reward = config_.reward_gain * final_map.payout_bits[P.goal];
-  P.max_steps = config_.max_steps_per_episode > 0 ? config_.max_steps_per_episode : 4 * (grid.nx + grid.ny);
-
+  checkPlanInputs(maps, uuv_position_m, goal);
+  const Problem P = makeProblem(maps, uuv_position_m, goal, config_);
   UuvPath result;
-  result.start = start_cell;
+  result.start = P.grid.cell(P.start);
   result.goal = goal;
-
-  const bool forbid = config_.forbid_standoff;
-  const double beta = config_.progress_reward_bits;
-  std::array<int, kNumActions> acts{};
-  std::array<std::size_t, kNumActions> next{};
-
-  auto reward = [&](std::size_t s, std::size_t sn, int li) {
-    const double progress = beta * (P.dist[s] - P.dist[sn]);
-    if (sn == P.goal) {
-      return P.goal_reward + progress;
-    }
-    return maps[static_cast<std::size_t>(li)].payout_bits[sn] + progress;
-  };
-
-  // Greedy rollout of the current Q-table; returns true if it reaches the goal.
-  std::vector<double> Q;
-  auto rollout = [&](std::vector<std::size_t>& path) {
-    path.assign(1, P.start);
-    std::vector<std::uint8_t> visited(grid.size(), 0);
-    visited[P.start] = 1;
-    std::size_t s = P.start;
-    for (int t = 1; t <= P.max_steps; ++t) {
-      if (s == P.goal) {
-        return true;
-      }
-      const int n = P.allowedActions(s, P.levelIndex(t), forbid, acts, next);
-      int best = 0;
-      for (int i = 1; i < n; ++i) {
-        if (Q[s * kNumActions + static_cast<std::size_t>(acts[static_cast<std::size_t>(i)])] >
-            Q[s * kNumActions + static_cast<std::size_t>(acts[static_cast<std::size_t>(best)])]) {
-          best = i;
-        }
-      }
-      s = next[static_cast<std::size_t>(best)];
-      path.push_back(s);
-      if (visited[s]) {
-        return false;  // the deterministic greedy policy cycles
-      }
-      visited[s] = 1;
-    }
-    return s == P.goal;
-  };
-
   std::vector<std::size_t> path;
   if (P.start == P.goal) {
     path.assign(1, P.start);
     result.reached_goal_by_policy = true;
     result.converged = true;
   } else {
-    std::uniform_real_distribution<double> init(0.0, config_.q_init_max);
-    Q.resize(grid.size() * kNumActions);
-    for (double& q : Q) {
-      q = init(rng);  // "initialize Q : S x A randomly"
-    }
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    std::vector<std::size_t> prev_path;
-    std::vector<std::size_t> cur_path;
-    int stable = 0;
-    int episode = 0;
-    for (; episode < config_.max_episodes && !result.converged; ++episode) {
-      std::size_t s = P.start;  // "start in state s"; l = L_1
-      for (int t = 1; t <= P.max_steps && s != P.goal; ++t) {
-        const int li = P.levelIndex(t);
-        const int n = P.allowedActions(s, li, forbid, acts, next);
-        int choice = 0;
-        if (unit(rng) < config_.epsilon) {
-          choice = std::uniform_int_distribution<int>(0, n - 1)(rng);  // exploration
-        } else {
-          for (int i = 1; i < n; ++i)  // exploitation: argmax_a Q(s, a)
-          {
-            if (Q[s * kNumActions + static_cast<std::size_t>(acts[static_cast<std::size_t>(i)])] >
-                Q[s * kNumActions + static_cast<std::size_t>(acts[static_cast<std::size_t>(choice)])]) {
-              choice = i;
-            }
-          }
-        }
-        const int a = acts[static_cast<std::size_t>(choice)];
-        const std::size_t sn = next[static_cast<std::size_t>(choice)];
-        const double r = reward(s, sn, li);  // r <- R(s, a, l)
-        double target = r;
-        if (sn != P.goal) {
-          std::array<int, kNumActions> acts2{};
-          std::array<std::size_t, kNumActions> next2{};
-          const int n2 = P.allowedActions(sn, P.levelIndex(t + 1), forbid, acts2, next2);
-          double qmax = -std::numeric_limits<double>::infinity();
-          for (int i = 0; i < n2; ++i) {
-            qmax = std::max(qmax, Q[sn * kNumActions + static_cast<std::size_t>(acts2[static_cast<std::size_t>(i)])]);
-          }
-          target += config_.gamma * qmax;
-        }
-        double& q = Q[s * kNumActions + static_cast<std::size_t>(a)];
-        q = (1.0 - config_.alpha) * q + config_.alpha * target;  // Eq. 4.32
-        s = sn;                                                  // s <- s'; l <- l + 1
-      }
-      const int done = episode + 1;
-      if (done >= config_.min_episodes && done % config_.check_interval == 0) {
-        if (rollout(cur_path)) {
-          stable = (cur_path == prev_path) ? stable + 1 : 1;
-          prev_path = cur_path;
-          result.converged = stable >= config_.stable_checks;
-        } else {
-          stable = 0;
-          prev_path.clear();
-        }
-      }
-    }
-    result.episodes = episode;
-    result.reached_goal_by_policy = rollout(path);
+    const QTable Q = learnQ(P, config_, rng, result);
+    result.reached_goal_by_policy = greedyRollout(P, Q, config_.forbid_standoff, path);
     if (!result.reached_goal_by_policy) {
-      // Cut the cycle (if any) and complete by steepest descent of the geodesic distance.
-      auto first = std::find(path.begin(), path.end(), path.back());
-      path.erase(first + 1, path.end());
-      std::size_t s = path.back();
-      while (s != P.goal) {
-        std::size_t best = s;
-        for (int a = 0; a < kNumActions; ++a) {
-          std::size_t sn = 0;
-          if (P.neighbour(s, a, sn) && P.dist[sn] < P.dist[best]) {
-            best = sn;
-          }
-        }
-        if (best == s) {
-          break;  // cannot happen on a connected grid; guard against an infinite loop
-        }
-        s = best;
-        path.push_back(s);
-      }
+      completeByDescent(P, path);
     }
   }
-
-  result.cells.reserve(path.size());
-  for (std::size_t k : path) {
-    result.cells.push_back(grid.cell(k));
-  }
-  for (std::size_t t = 1; t < path.size(); ++t) {
-    result.collected_payout_bits +=
-        maps[static_cast<std::size_t>(P.levelIndex(static_cast<int>(t)))].payout_bits[path[t]];
-  }
-  const bool on_map = (uuv_position_m - grid.origin_m).minCoeff() >= 0.0 &&
-                      uuv_position_m.x() < grid.origin_m.x() + grid.nx * grid.cell_size_m &&
-                      uuv_position_m.y() < grid.origin_m.y() + grid.ny * grid.cell_size_m;
-  for (std::size_t t = on_map ? 1 : 0; t < path.size(); ++t) {
-    result.waypoints_m.push_back(grid.cellCenter(grid.cell(path[t])));
-  }
-  if (result.waypoints_m.empty()) {
-    result.waypoints_m.push_back(grid.cellCenter(goal));  // already at the goal: hold it
-  }
+  describePath(P, uuv_position_m, path, result);
   return result;
 }
 
