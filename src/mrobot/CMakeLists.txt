@@ -173,6 +173,8 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_survey_study test/test_survey_study.cpp test/test_main.cpp)
   target_compile_options(test_survey_study PRIVATE ${MROBOT_WARNINGS})
+  #catkin_lint: ignore_once external_directory  (vehicle_sims' test/cli_run.h, the CLI runner of every package's tests; tests are never installed)
+  target_include_directories(test_survey_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../vehicle_sims/test)
   target_compile_definitions(test_survey_study PRIVATE MROBOT_CONFIG_DIR="${MROBOT_TEST_CONFIG_DIR}"
                              SURVEY_STUDY_BIN="$<TARGET_FILE:survey_study>")
   add_dependencies(test_survey_study survey_study)

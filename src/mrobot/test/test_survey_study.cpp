@@ -2,10 +2,7 @@
 // non-zero exit (never an abort), and results independent of --threads.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <unistd.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -15,7 +12,7 @@
 #include <string>
 #include <vector>
 
-extern char** environ;
+#include "cli_run.h"
 
 namespace fs = std::filesystem;
 
@@ -28,28 +25,11 @@ struct StudyRun {
 
 /** argv-style process call, stderr captured to a file. */
 StudyRun runStudy(const std::vector<std::string>& args, const fs::path& dir) {
-  std::vector<std::string> argv_s{SURVEY_STUDY_BIN};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const fs::path errf = dir / "stderr.txt";
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 2, errf.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  StudyRun r;
-  if (posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ) != 0) return r;
-  posix_spawn_file_actions_destroy(&fa);
-  int st = 0;
-  waitpid(pid, &st, 0);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream f(errf);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  r.err = ss.str();
-  return r;
+  std::vector<std::string> argv{SURVEY_STUDY_BIN};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const vehicle_sims::testing::CliResult r = vehicle_sims::testing::runCli(
+      argv, (dir / "survey_study").string(), vehicle_sims::testing::CliStreams::kErrorOnly);
+  return StudyRun{r.code, r.err};
 }
 
 class SurveyStudyCli : public ::testing::Test {

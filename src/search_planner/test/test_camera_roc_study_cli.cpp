@@ -2,44 +2,21 @@
 // stray words are usage errors (exit 2) naming the option or word.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
 
+#include "cli_run.h"
+
 namespace {
-struct Result {
-  int code = -1;
-  std::string out;
-};
+using Result = vehicle_sims::testing::CliResult;
 
 // Runs camera_roc_study with argv (no shell); stdout and stderr captured together.
 Result run(std::vector<std::string> args) {
-  const std::string log = ::testing::TempDir() + "/camera_roc_study_cli.log";
   args.insert(args.begin(), CAMERA_ROC_STUDY_EXE);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  Result r;
-  int st = 0;
-  waitpid(pid, &st, 0);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.out = ss.str();
-  return r;
+  return vehicle_sims::testing::runCli(args, ::testing::TempDir() + "/camera_roc_study_cli",
+                                       vehicle_sims::testing::CliStreams::kMerged);
 }
 }  // namespace
 

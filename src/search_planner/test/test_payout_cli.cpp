@@ -1,28 +1,25 @@
 // payout_table CLI: output format and rejection of bad flags (non-zero exit, flag named).
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cstdio>
 #include <cstring>
+#include <sstream>
 #include <string>
-#include <sys/wait.h>
+#include <vector>
+
+#include "cli_run.h"
 
 namespace {
-struct Result {
-  int code;
-  std::string out;
-};
+using Result = vehicle_sims::testing::CliResult;
 
+// Runs payout_table with the whitespace-separated words of `args` (no shell); stdout and
+// stderr captured together.
 Result run(const std::string& args) {
-  const std::string cmd = std::string(PAYOUT_TABLE_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  Result r{-1, ""};
-  if (!p) return r;
-  std::array<char, 512> buf;
-  while (fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  const int st = pclose(p);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  std::vector<std::string> words{PAYOUT_TABLE_EXE};
+  std::istringstream in(args);
+  for (std::string w; in >> w;) words.push_back(w);
+  return vehicle_sims::testing::runCli(words, ::testing::TempDir() + "/payout_cli",
+                                       vehicle_sims::testing::CliStreams::kMerged);
 }
 }  // namespace
 

@@ -2,9 +2,6 @@
 // trial files (unknown trajectory, negative speed, NaN position, unknown trial id, base include
 // cycles) rejected with an error naming the field, a non-zero exit and no summary written.
 #include <gtest/gtest.h>
-#include <spawn.h>
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,18 +12,15 @@
 #include <string>
 #include <vector>
 
+#include "cli_run.h"
 #include "tracking_planner/trial_config.h"
 #include "vehicle_sims/angles.h"
 
-extern char** environ;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using Result = vehicle_sims::testing::CliResult;
 
 std::string slurp(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
@@ -55,27 +49,8 @@ class Cli : public ::testing::Test {
 
   Result run(std::vector<std::string> args) {
     args.insert(args.begin(), TRACKING_TRIALS_BIN);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const std::string o = (dir_ / "stdout.txt").string(), e = (dir_ / "stderr.txt").string();
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, o.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&fa, 2, e.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    pid_t pid = 0;
-    Result r;
-    const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
-    if (rc != 0) {
-      ADD_FAILURE() << "cannot spawn " << argv[0];
-      return r;
-    }
-    int status = 0;
-    waitpid(pid, &status, 0);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    r.out = slurp(o);
-    r.err = slurp(e);
+    const Result r = vehicle_sims::testing::runCli(args, (dir_ / "tracking_trials").string());
+    if (r.code < 0 && r.signal == 0) ADD_FAILURE() << r.err;
     return r;
   }
 
