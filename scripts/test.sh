@@ -44,19 +44,20 @@ python3 scripts/check_deps.py --junit "$results/dependencies/check_deps.xml" || 
 python3 test/scripts/test_check_deps.py "$results/dependencies/test_check_deps.xml" \
   > build/last_test_check_deps.log 2>&1 || echo "test: test_check_deps FAILED, see build/last_test_check_deps.log"
 printf '%s\n' dependencies/check_deps.xml dependencies/test_check_deps.xml >> "$results/expected.txt"
-echo "test: launch guard (kill -9 of a launcher leaves no process of its launch)"
-python3 test/scripts/test_launch_guard.py "$results/scripts/test_launch_guard.xml" \
-  > build/last_test_launch_guard.log 2>&1 || echo "test: test_launch_guard FAILED, see build/last_test_launch_guard.log"
-echo "test: master restart (nodes register again with a new master)"
-python3 test/scripts/test_master_restart.py "$results/scripts/test_master_restart.xml" \
-  > build/last_test_master_restart.log 2>&1 || echo "test: test_master_restart FAILED, see build/last_test_master_restart.log"
-echo "test: rviz views (the tracking view looks at the basin; snapshot check)"
-python3 test/scripts/test_rviz_view.py "$results/scripts/test_rviz_view.xml" \
-  > build/last_test_rviz_view.log 2>&1 || echo "test: test_rviz_view FAILED, see build/last_test_rviz_view.log"
-echo "test: docs match the code (layout table, one fidelity page per package, no process words)"
-python3 test/scripts/test_docs.py "$results/scripts/test_docs.xml" \
-  > build/last_test_docs.log 2>&1 || echo "test: test_docs FAILED, see build/last_test_docs.log"
-printf '%s\n' scripts/test_launch_guard.xml scripts/test_master_restart.xml scripts/test_rviz_view.xml scripts/test_docs.xml >> "$results/expected.txt"
+# the script tests of test/scripts/: name and what it shows
+script_tests=(
+  "launch_guard|launch guard (kill -9 of a launcher leaves no process of its launch)"
+  "master_restart|master restart (nodes register again with a new master)"
+  "rviz_view|rviz views (the tracking view looks at the basin; snapshot check)"
+  "docs|docs match the code (layout table, one fidelity page per package, no process words)"
+)
+for entry in "${script_tests[@]}"; do
+  name="${entry%%|*}"
+  echo "test: ${entry#*|}"
+  python3 "test/scripts/test_$name.py" "$results/scripts/test_$name.xml" \
+    > "build/last_test_$name.log" 2>&1 || echo "test: test_$name FAILED, see build/last_test_$name.log"
+  echo "scripts/test_$name.xml" >> "$results/expected.txt"
+done
 
 echo "test: C++ formatting (clang-format, .clang-format; scripts/check_format.sh)"
 bash scripts/check_format.sh > build/last_check_format.log 2>&1 \
