@@ -195,45 +195,48 @@ bool SurveyMission::rangingActive() const {
   return state_ != SurveyState::kWaitForTeam && state_ != SurveyState::kComplete;
 }
 
+void SurveyMission::cnaSupport(double t, const TeamObs& obs, const TargetRegion& region, MissionCommands* out) {
+  if (t + 1e-9 < next_cna_s_) return;
+  std::vector<CnaTeammate> mates(2);
+  mates[0].name = "uav";
+  mates[0].position = obs.uav.pose.position;
+  mates[1].name = "uuv";
+  mates[1].position = obs.uuv.pose.position;
+  mates[1].dead_reckoning = true;
+  const double dt = t - cna_prev_t_;
+  for (auto& m : mates) {
+    const auto it = cna_prev_pos_.find(m.name);
+    if (it != cna_prev_pos_.end() && dt > 1e-6) m.velocity = (m.position - it->second) / dt;
+    cna_prev_pos_[m.name] = m.position;
+  }
+  cna_prev_t_ = t;
+  if (cna_started_) cna_.commit(obs.usv.pose.position.head<2>(), mates, {false, range_since_commit_});
+  range_since_commit_ = false;
+  cna_started_ = true;
+  Pose2 usv;
+  usv.position = obs.usv.pose.position.head<2>();
+  usv.yaw_rad = obs.usv.pose.yaw_rad;
+  if (cfg_.cna.planner == "horizon") {
+    // mRobot planned the UUV's route: predict it along the remaining waypoints.
+    const Track& tu = track("uuv");
+    if (!tu.done())
+      for (std::size_t i = tu.index; i < tu.plan.size(); ++i) mates[1].route.push_back(tu.plan[i].position);
+    mates[1].route_speed_mps = cfg_.uuv_route_speed_mps;
+    out->usv_heading_rad = cna_.planHorizon(usv, mates, region, cfg_.environment, &last_options_).heading_rad;
+  } else {
+    last_options_ = cna_.evaluate(usv, mates, region, cfg_.environment);
+    out->usv_heading_rad = CnaPlanner::choose(last_options_).heading_rad;
+    disagreements_.push_back(cna_.compareModels(last_options_));
+  }
+  next_cna_s_ = t + cfg_.cna.period_s;
+}
+
 void SurveyMission::usvSupport(double t, const TeamObs& obs, MissionCommands* out) {
   const TargetRegion region = targetRegion();
   switch (cfg_.usv_mode) {
-    case UsvMode::kAdaptive: {
-      if (t + 1e-9 < next_cna_s_) return;
-      std::vector<CnaTeammate> mates(2);
-      mates[0].name = "uav";
-      mates[0].position = obs.uav.pose.position;
-      mates[1].name = "uuv";
-      mates[1].position = obs.uuv.pose.position;
-      mates[1].dead_reckoning = true;
-      const double dt = t - cna_prev_t_;
-      for (auto& m : mates) {
-        const auto it = cna_prev_pos_.find(m.name);
-        if (it != cna_prev_pos_.end() && dt > 1e-6) m.velocity = (m.position - it->second) / dt;
-        cna_prev_pos_[m.name] = m.position;
-      }
-      cna_prev_t_ = t;
-      if (cna_started_) cna_.commit(obs.usv.pose.position.head<2>(), mates, {false, range_since_commit_});
-      range_since_commit_ = false;
-      cna_started_ = true;
-      Pose2 usv;
-      usv.position = obs.usv.pose.position.head<2>();
-      usv.yaw_rad = obs.usv.pose.yaw_rad;
-      if (cfg_.cna.planner == "horizon") {
-        // mRobot planned the UUV's route: predict it along the remaining waypoints.
-        const Track& tu = track("uuv");
-        if (!tu.done())
-          for (std::size_t i = tu.index; i < tu.plan.size(); ++i) mates[1].route.push_back(tu.plan[i].position);
-        mates[1].route_speed_mps = cfg_.uuv_route_speed_mps;
-        out->usv_heading_rad = cna_.planHorizon(usv, mates, region, cfg_.environment, &last_options_).heading_rad;
-      } else {
-        last_options_ = cna_.evaluate(usv, mates, region, cfg_.environment);
-        out->usv_heading_rad = CnaPlanner::choose(last_options_).heading_rad;
-        disagreements_.push_back(cna_.compareModels(last_options_));
-      }
-      next_cna_s_ = t + cfg_.cna.period_s;
+    case UsvMode::kAdaptive:
+      cnaSupport(t, obs, region, out);
       return;
-    }
     case UsvMode::kCircle: {
       if (t + 1e-9 < next_circle_s_) return;
       const Vec2 r = obs.usv.pose.position.head<2>() - region.centre;
@@ -415,63 +418,72 @@ bool SurveyMission::submitFootprint(const Footprint& fp, std::string* error) {
   return true;
 }
 
-MissionCommands SurveyMission::step(double t, const TeamObs& obs) {
-  MissionCommands out;
-  if (!std::isfinite(t)) return out;
-  t_last_ = t;
-  if (state_ == SurveyState::kWaitForTeam) {
-    if (!obs.uav.valid || !obs.usv.valid || !obs.uuv.valid) return out;
-    t_start_ = t;
-    Waypoint w;
-    w.position = Vec3(cfg_.reported_position.x(), cfg_.reported_position.y(), initial_alt_m_);
-    w.acceptance_radius_m = 0.5 * cfg_.initial_acceptance_diameter_m;
-    w.photo = true;
-    setPlan(track("uav"), "initial", {w});
-    state_ = SurveyState::kUavInitialSurvey;
-    message_ = "UAV flying the initial survey waypoint";
-    out.status_changed = true;
-  }
-  if (state_ == SurveyState::kUavInitialSurvey || state_ == SurveyState::kFootprint || state_ == SurveyState::kSurvey)
-    usvSupport(t, obs, &out);
+void SurveyMission::startWhenTeamReady(double t, const TeamObs& obs, MissionCommands* out) {
+  if (!obs.uav.valid || !obs.usv.valid || !obs.uuv.valid) return;
+  t_start_ = t;
+  Waypoint w;
+  w.position = Vec3(cfg_.reported_position.x(), cfg_.reported_position.y(), initial_alt_m_);
+  w.acceptance_radius_m = 0.5 * cfg_.initial_acceptance_diameter_m;
+  w.photo = true;
+  setPlan(track("uav"), "initial", {w});
+  state_ = SurveyState::kUavInitialSurvey;
+  message_ = "UAV flying the initial survey waypoint";
+  out->status_changed = true;
+}
 
+void SurveyMission::advancePhase(double t, const TeamObs& obs, MissionCommands* out) {
   switch (state_) {
     case SurveyState::kUavInitialSurvey:
-      advance(track("uav"), t, obs.uav, &out);
+      advance(track("uav"), t, obs.uav, out);
       if (track("uav").done()) {
         state_ = SurveyState::kFootprint;
         message_ = "UAV over the target: extracting the footprint";
-        out.status_changed = true;
+        out->status_changed = true;
       }
       break;
     case SurveyState::kSurvey:
-      advance(track("uav"), t, obs.uav, &out);
-      advance(track("uuv"), t, obs.uuv, &out);
+      advance(track("uav"), t, obs.uav, out);
+      advance(track("uuv"), t, obs.uuv, out);
       if (track("uav").done() && std::isnan(t_uav_done_)) t_uav_done_ = t;
       if (track("uuv").done() && std::isnan(t_uuv_done_)) t_uuv_done_ = t;
       if (track("uav").done() && track("uuv").done()) {
-        out.usv_heading_rad.reset();  // a heading command would override the USV's waypoint
-        enterRendezvous(t, obs, &out);
+        out->usv_heading_rad.reset();  // a heading command would override the USV's waypoint
+        enterRendezvous(t, obs, out);
       }
       break;
     case SurveyState::kRendezvous: {
-      steerUsvToRendezvous(t, obs, &out);
+      steerUsvToRendezvous(t, obs, out);
       bool all = true;
       for (const char* v : {"uav", "usv", "uuv"}) {
         const VehicleObs& o = std::string(v) == "uav" ? obs.uav : (std::string(v) == "usv" ? obs.usv : obs.uuv);
-        advance(track(v), t, o, &out);
+        advance(track(v), t, o, out);
         all = all && track(v).done();
       }
       if (all) {
         state_ = SurveyState::kComplete;
         t_complete_ = t;
         message_ = "mission complete: team at the rendezvous";
-        out.status_changed = true;
+        out->status_changed = true;
       }
       break;
     }
     default:
       break;
   }
+}
+
+MissionCommands SurveyMission::step(double t, const TeamObs& obs) {
+  MissionCommands out;
+  if (!std::isfinite(t)) return out;
+  t_last_ = t;
+  if (state_ == SurveyState::kWaitForTeam) {
+    startWhenTeamReady(t, obs, &out);
+    if (state_ == SurveyState::kWaitForTeam) return out;  // the team has not reported yet
+  }
+  if (state_ == SurveyState::kUavInitialSurvey || state_ == SurveyState::kFootprint || state_ == SurveyState::kSurvey)
+    usvSupport(t, obs, &out);
+
+  advancePhase(t, obs, &out);
   if (cfg_.usv_mode == UsvMode::kStation || cfg_.usv_mode == UsvMode::kNone) {
     if (state_ != SurveyState::kRendezvous && state_ != SurveyState::kComplete) advance(track("usv"), t, obs.usv, &out);
   }

@@ -168,6 +168,12 @@ class SurveyMission {
   bool advance(Track& tr, double t, const VehicleObs& obs, MissionCommands* out);
   void dispatch(Track& tr, double t, MissionCommands* out);
   void usvSupport(double t, const TeamObs& obs, MissionCommands* out);
+  /** Adaptive USV: one CNA step (Sec. 3.3) when its period has come. */
+  void cnaSupport(double t, const TeamObs& obs, const TargetRegion& region, MissionCommands* out);
+  /** Leaves kWaitForTeam once every vehicle has reported: the UAV flies the initial survey. */
+  void startWhenTeamReady(double t, const TeamObs& obs, MissionCommands* out);
+  /** The per-state advance of the vehicles' tracks and the state transitions they cause. */
+  void advancePhase(double t, const TeamObs& obs, MissionCommands* out);
   void enterRendezvous(double t, const TeamObs& obs, MissionCommands* out);
   WaypointList usvDetour(const Vec2& from, const Vec3& goal, double acc_diam) const;
   void steerUsvToRendezvous(double t, const TeamObs& obs, MissionCommands* out);
