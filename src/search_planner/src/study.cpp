@@ -26,57 +26,40 @@ MissionConfig jobConfig(const StudyJob& j, const MissionConfig& base, const Grid
   return c;
 }
 
-std::vector<StudyResult> runStudy(const std::vector<StudyJob>& jobs, const MissionConfig& base, int threads,
-                                  const std::function<void(std::size_t, std::size_t)>& progress, int* threads_started) {
-  validate(base);
-  if (threads < 1) throw std::invalid_argument("threads: must be >= 1");
-  // Grids and normalisers per environment, built before the workers start.
+namespace {
+
+// Grids and normalisers per environment of a study, built before the workers start.
+struct StudyEnvironments {
   std::map<std::string, std::shared_ptr<SearchGrid>> grids;
-  std::map<std::string, double> boust_time;
+  std::map<std::string, double> boust_time;  ///< [s] boustrophedon sweep time per environment
+  double snr_lo = 1e300;                     ///< lowest SNR of any cell of any environment
+  double snr_hi = 0.0;                       ///< highest SNR
+};
+
+StudyEnvironments prepareEnvironments(const std::vector<StudyJob>& jobs, const MissionConfig& base) {
+  StudyEnvironments envs;
   const EnergyModel em(base.energy);
-  double snr_lo = 1e300, snr_hi = 0.0;
   for (const auto& j : jobs) {
-    if (grids.count(j.env)) continue;
+    if (envs.grids.count(j.env)) continue;
     auto g = std::make_shared<SearchGrid>(makeSearchGrid(j.env, base.grid));
     VehiclePose start;
     start.x_m = g->centreX(0);
     start.y_m = g->centreY(0);
-    boust_time[j.env] = em.pathCost(*g, start, boustrophedonOrder(g->nx(), g->ny(), base.sweeps)).time_s;
+    envs.boust_time[j.env] = em.pathCost(*g, start, boustrophedonOrder(g->nx(), g->ny(), base.sweeps)).time_s;
     for (double s : g->snrMap()) {
-      snr_lo = std::min(snr_lo, s);
-      snr_hi = std::max(snr_hi, s);
+      envs.snr_lo = std::min(envs.snr_lo, s);
+      envs.snr_hi = std::max(envs.snr_hi, s);
     }
-    grids[j.env] = g;
+    envs.grids[j.env] = g;
   }
-  auto table = std::make_shared<PayoutTable>(base.payout);
-  std::vector<StudyResult> results(jobs.size());
-  if (jobs.empty()) return results;
-  // Check the configs once up front, so a bad value fails before any work.
-  for (const auto& j : jobs) validate(jobConfig(j, base, grids[j.env]->config()));
-  std::atomic<std::size_t> next{0}, done{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&] {
-    // Each worker fills rows lazily; PayoutTable rows are built under std::call_once.
-    while (true) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= jobs.size()) return;
-      try {
-        const StudyJob& j = jobs[i];
-        const MissionConfig c = jobConfig(j, base, grids.at(j.env)->config());
-        MissionRun run = runBatchMission(c, *grids.at(j.env), table, j.seed);
-        results[i].job = j;
-        results[i].metrics = run.metrics;
-        results[i].samples = std::move(run.samples);
-        results[i].boustrophedon_time_s = boust_time.at(j.env);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-      done.fetch_add(1);
-    }
-  };
-  table->precompute(std::min(snr_lo, snr_hi), snr_hi);  // rows of the study's SNR range, once
+  return envs;
+}
+
+// Runs worker on up to `threads` threads (here when none can start) and reports progress
+// until `done` reaches total.
+void runOnThreads(int threads, const std::function<void()>& worker, const std::atomic<std::size_t>& done,
+                  std::size_t total, const std::function<void(std::size_t, std::size_t)>& progress,
+                  int* threads_started) {
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) {
     try {
@@ -87,12 +70,51 @@ std::vector<StudyResult> runStudy(const std::vector<StudyJob>& jobs, const Missi
   }
   if (threads_started) *threads_started = static_cast<int>(pool.size());
   if (pool.empty()) worker();  // no thread could start: run every job here
-  while (done.load() < jobs.size()) {
-    if (progress) progress(done.load(), jobs.size());
+  while (done.load() < total) {
+    if (progress) progress(done.load(), total);
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
   for (auto& t : pool) t.join();
-  if (progress) progress(jobs.size(), jobs.size());
+  if (progress) progress(total, total);
+}
+
+}  // namespace
+
+std::vector<StudyResult> runStudy(const std::vector<StudyJob>& jobs, const MissionConfig& base, int threads,
+                                  const std::function<void(std::size_t, std::size_t)>& progress, int* threads_started) {
+  validate(base);
+  if (threads < 1) throw std::invalid_argument("threads: must be >= 1");
+  const StudyEnvironments envs = prepareEnvironments(jobs, base);
+  auto table = std::make_shared<PayoutTable>(base.payout);
+  std::vector<StudyResult> results(jobs.size());
+  if (jobs.empty()) return results;
+  // Check the configs once up front, so a bad value fails before any work.
+  for (const auto& j : jobs) validate(jobConfig(j, base, envs.grids.at(j.env)->config()));
+  std::atomic<std::size_t> next{0}, done{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto worker = [&] {
+    // Each worker fills rows lazily; PayoutTable rows are built under std::call_once.
+    while (true) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= jobs.size()) return;
+      try {
+        const StudyJob& j = jobs[i];
+        const MissionConfig c = jobConfig(j, base, envs.grids.at(j.env)->config());
+        MissionRun run = runBatchMission(c, *envs.grids.at(j.env), table, j.seed);
+        results[i].job = j;
+        results[i].metrics = run.metrics;
+        results[i].samples = std::move(run.samples);
+        results[i].boustrophedon_time_s = envs.boust_time.at(j.env);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+      }
+      done.fetch_add(1);
+    }
+  };
+  table->precompute(std::min(envs.snr_lo, envs.snr_hi), envs.snr_hi);  // rows of the study's SNR range, once
+  runOnThreads(threads, worker, done, jobs.size(), progress, threads_started);
   if (error) std::rethrow_exception(error);
   return results;
 }
