@@ -45,6 +45,17 @@ Eigen::Vector2d targetAt(const TrackingPlan& plan, double tau_s) {
   return (1.0 - f) * a + f * b;
 }
 
+// A planning context the policy can use: channel, filter, UUVs and time present and finite.
+void checkContext(const PlanningContext& ctx) {
+  if (ctx.channel == nullptr) bad("ctx.channel is null");
+  if (ctx.filter == nullptr) bad("ctx.filter is null");
+  if (ctx.uuv_positions.empty()) bad("ctx.uuv_positions is empty (no UUV to plan for)");
+  if (!std::isfinite(ctx.t_s)) bad("ctx.t_s is not finite");
+  for (std::size_t j = 0; j < ctx.uuv_positions.size(); ++j) {
+    if (!finite(ctx.uuv_positions[j])) bad("ctx.uuv_positions[" + std::to_string(j) + "] is not finite");
+  }
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector2d> shortcutPath(const Eigen::Vector2d& start_m,
@@ -91,6 +102,7 @@ void MultiQLearningPolicyConfig::validate() const {
   if (!(std::isfinite(detection_dof) && detection_dof >= 1.0)) bad("detection_dof must be >= 1");
 }
 
+// One flat table of key -> field reads (Table 5.1, then the project's choices): long, not complex.
 MultiQLearningPolicyConfig multiQLearningPolicyConfigFromYaml(const std::string& planner_yaml) {
   MultiQLearningPolicyConfig c;
   if (planner_yaml.empty()) return c;
@@ -214,13 +226,7 @@ void MultiQLearningPolicy::reset(std::uint64_t seed) {
 }
 
 std::optional<TeamPlan> MultiQLearningPolicy::plan(const PlanningContext& ctx) {
-  if (ctx.channel == nullptr) bad("ctx.channel is null");
-  if (ctx.filter == nullptr) bad("ctx.filter is null");
-  if (ctx.uuv_positions.empty()) bad("ctx.uuv_positions is empty (no UUV to plan for)");
-  if (!std::isfinite(ctx.t_s)) bad("ctx.t_s is not finite");
-  for (std::size_t j = 0; j < ctx.uuv_positions.size(); ++j) {
-    if (!finite(ctx.uuv_positions[j])) bad("ctx.uuv_positions[" + std::to_string(j) + "] is not finite");
-  }
+  checkContext(ctx);
   if (config_.require_initialized_target && !ctx.target.initialized) {
     last_decision_ = "target_not_initialized";
     return std::nullopt;
