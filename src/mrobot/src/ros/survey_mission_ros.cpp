@@ -26,10 +26,7 @@
 
 namespace mrobot {
 
-SurveyMissionRos::SurveyMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
-  status_pub_ = pnh_.advertise<mrobot_msgs::MissionStatus>("status", 10, true);
-  initRunState(pnh_);
-  status_timer_ = nh_.createTimer(ros::Duration(1.0), &SurveyMissionRos::onStatusTimer, this);
+bool SurveyMissionRos::loadConfig() {
   try {
     vehicle_sims::RosParamSource params(pnh_);
     mission_ = std::make_unique<SurveyMission>(loadSurveyMissionConfig(params));
@@ -46,9 +43,12 @@ SurveyMissionRos::SurveyMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
     ROS_ERROR_STREAM_NAMED("survey", "mrobot survey: invalid configuration, the mission will not start: " << fault_);
     publishStatus(ros::Time::now());
     releaseClockOnFault();
-    return;
+    return false;
   }
+  return true;
+}
 
+bool SurveyMissionRos::readVehicleNames() {
   // Each role's vehicle name (its topic namespace and the `vehicle` of its waypoints):
   // ~vehicle_names/{uav,usv,uuv}, the role itself by default. Topics are relative.
   for (const std::string role : {"uav", "usv", "uuv"}) {
@@ -60,14 +60,14 @@ SurveyMissionRos::SurveyMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
       mission_.reset();
       fault_ = "~vehicle_names/" + role + " '" + name + "' is not a valid name";
       publishStatus(ros::Time::now());
-      return;
+      return false;
     }
     io_[role].name = name;
   }
-  const std::string uav = io_["uav"].name, usv = io_["usv"].name, uuv = io_["uuv"].name;
-  image_transport::ImageTransport it(nh_);
-  pnh_.param("lockstep", lockstep_, lockstep_);
-  if (lockstep_) hints_ = ros::TransportHints().tcpNoDelay();  // small messages, no Nagle delay per event
+  return true;
+}
+
+void SurveyMissionRos::subscribeCamera(image_transport::ImageTransport& it, const std::string& uav) {
   image_sub_ = it.subscribe(
       uav + "/camera/image_raw", 2,
       [this](const sensor_msgs::ImageConstPtr& m) {
@@ -83,54 +83,68 @@ SurveyMissionRos::SurveyMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
           ROS_WARN_STREAM_THROTTLE_NAMED(10.0, "survey", "mrobot survey: ignoring camera_info: " << e.what());
         }
       });
+}
 
-  for (const std::string v : {"uav", "usv", "uuv"}) {
-    VehicleIo& io = io_[v];
-    // the vehicle's own navigation solution (REP 105), through tf2 into map
-    io.est_sub = nh_.subscribe<nav_msgs::Odometry>(
-        io.name + "/odom", 10,
-        [this, v](const nav_msgs::OdometryConstPtr& m) {
-          nav_msgs::Odometry in_map;
-          std::string why;
-          if (!map_odom_.toMap(*m, &in_map, &why)) {
-            ROS_WARN_STREAM_THROTTLE_NAMED(5.0, "survey", "mrobot survey: " << io_[v].name << "/odom ignored: " << why);
-            return;
-          }
-          Pose3 p;
-          if (!poseFromOdom(in_map, &p)) {
-            ROS_WARN_STREAM_THROTTLE_NAMED(5.0, "survey",
-                                           "mrobot survey: non-finite " << io_[v].name << "/odom ignored");
-            return;
-          }
-          // A held lockstep clock makes the simulator repeat its state (carrying a range fix applied
-          // meanwhile, or not, depending on wall time): the first message of each step counts.
-          if (lockstep_ && io_[v].est && m->header.stamp == io_[v].est_stamp) return;
-          if (io_[v].est) io_[v].distance_m += (p.position - io_[v].est->position).norm();
-          io_[v].est = p;
-          io_[v].est_stamp = m->header.stamp;
-          if (v == "uav") {
-            uav_history_.emplace_back(m->header.stamp, p);
-            while (uav_history_.size() > 100) uav_history_.pop_front();
-          }
-          if (lockstep_) lockstepTick();  // the event waiting for this state runs at once
-        },
-        ros::VoidConstPtr(), hints_);
-    io.reached_sub = nh_.subscribe<mrobot_msgs::Waypoint>(
-        io.name + "/waypoint_reached", 20,
-        [this, v](const mrobot_msgs::WaypointConstPtr& m) {
-          if (lockstep_) ++lock_[v].reached_received;
-          if (mission_) mission_->notifyWaypointReached(v, m->index);
-        },
-        ros::VoidConstPtr(), hints_);
-    // A (re)started simulator subscribes again: send it the waypoint in progress (under
-    // lockstep the simulators take waypoints by service and a restart shows in their reports).
-    io.wp_pub = nh_.advertise<mrobot_msgs::Waypoint>(io.name + "/waypoint", 10,
-                                                     [this, v](const ros::SingleSubscriberPublisher&) {
-                                                       if (mission_ && !lockstep_) mission_->requestResend(v);
-                                                     });
-    plan_pubs_[v] = nh_.advertise<nav_msgs::Path>("survey/plan/" + io.name, 1, true);
-    io.stop_pub = nh_.advertise<mrobot_msgs::WaypointList>(io.name + "/waypoints", 1);
+void SurveyMissionRos::onVehicleOdom(const std::string& v, const nav_msgs::Odometry& m) {
+  nav_msgs::Odometry in_map;
+  std::string why;
+  if (!map_odom_.toMap(m, &in_map, &why)) {
+    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, "survey", "mrobot survey: " << io_[v].name << "/odom ignored: " << why);
+    return;
   }
+  Pose3 p;
+  if (!poseFromOdom(in_map, &p)) {
+    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, "survey", "mrobot survey: non-finite " << io_[v].name << "/odom ignored");
+    return;
+  }
+  // A held lockstep clock makes the simulator repeat its state (carrying a range fix applied
+  // meanwhile, or not, depending on wall time): the first message of each step counts.
+  if (lockstep_ && io_[v].est && m.header.stamp == io_[v].est_stamp) return;
+  if (io_[v].est) io_[v].distance_m += (p.position - io_[v].est->position).norm();
+  io_[v].est = p;
+  io_[v].est_stamp = m.header.stamp;
+  if (v == "uav") {
+    uav_history_.emplace_back(m.header.stamp, p);
+    while (uav_history_.size() > 100) uav_history_.pop_front();
+  }
+  if (lockstep_) lockstepTick();  // the event waiting for this state runs at once
+}
+
+void SurveyMissionRos::connectVehicle(const std::string& v) {
+  VehicleIo& io = io_[v];
+  // the vehicle's own navigation solution (REP 105), through tf2 into map
+  io.est_sub = nh_.subscribe<nav_msgs::Odometry>(
+      io.name + "/odom", 10, [this, v](const nav_msgs::OdometryConstPtr& m) { onVehicleOdom(v, *m); },
+      ros::VoidConstPtr(), hints_);
+  io.reached_sub = nh_.subscribe<mrobot_msgs::Waypoint>(
+      io.name + "/waypoint_reached", 20,
+      [this, v](const mrobot_msgs::WaypointConstPtr& m) {
+        if (lockstep_) ++lock_[v].reached_received;
+        if (mission_) mission_->notifyWaypointReached(v, m->index);
+      },
+      ros::VoidConstPtr(), hints_);
+  // A (re)started simulator subscribes again: send it the waypoint in progress (under
+  // lockstep the simulators take waypoints by service and a restart shows in their reports).
+  io.wp_pub =
+      nh_.advertise<mrobot_msgs::Waypoint>(io.name + "/waypoint", 10, [this, v](const ros::SingleSubscriberPublisher&) {
+        if (mission_ && !lockstep_) mission_->requestResend(v);
+      });
+  plan_pubs_[v] = nh_.advertise<nav_msgs::Path>("survey/plan/" + io.name, 1, true);
+  io.stop_pub = nh_.advertise<mrobot_msgs::WaypointList>(io.name + "/waypoints", 1);
+}
+
+SurveyMissionRos::SurveyMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  status_pub_ = pnh_.advertise<mrobot_msgs::MissionStatus>("status", 10, true);
+  initRunState(pnh_);
+  status_timer_ = nh_.createTimer(ros::Duration(1.0), &SurveyMissionRos::onStatusTimer, this);
+  if (!loadConfig() || !readVehicleNames()) return;
+  const std::string uav = io_["uav"].name, usv = io_["usv"].name, uuv = io_["uuv"].name;
+  image_transport::ImageTransport it(nh_);
+  pnh_.param("lockstep", lockstep_, lockstep_);
+  if (lockstep_) hints_ = ros::TransportHints().tcpNoDelay();  // small messages, no Nagle delay per event
+  subscribeCamera(it, uav);
+
+  for (const std::string v : {"uav", "usv", "uuv"}) connectVehicle(v);
   heading_pub_ = nh_.advertise<std_msgs::Float64>(usv + "/cmd_heading", 10);
   // CNA ranging: mrobot asks the USV modem to ping; the range the UUV receives (from the
   // world's range channel) tells the CNA error model that a fix was delivered.

@@ -28,6 +28,7 @@
 #include <random>
 
 #include <image_transport/image_transport.h>
+#include <nav_msgs/Odometry.h>
 #include <mrobot_msgs/ClockHold.h>
 #include <mrobot_msgs/StepReport.h>
 #include <mrobot_msgs/Waypoint.h>
@@ -73,6 +74,11 @@ class SurveyMissionRos : public MissionRos {
     std::uint32_t reached_received = 0;  ///< waypoint_reached events of this simulator instance
   };
 
+  bool loadConfig();        ///< the mission and extractor configs; false (fault published) when invalid
+  bool readVehicleNames();  ///< ~vehicle_names/{uav,usv,uuv}; false (fault published) when invalid
+  void subscribeCamera(image_transport::ImageTransport& it, const std::string& uav);
+  void connectVehicle(const std::string& v);  ///< role v's odometry, waypoint and plan topics
+  void onVehicleOdom(const std::string& v, const nav_msgs::Odometry& m);
   void onTimer(const ros::TimerEvent&);
   void stepAt(const ros::Time& now);  ///< one mission step at sim time `now`
   void setupLockstep();
