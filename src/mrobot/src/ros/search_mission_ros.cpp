@@ -154,6 +154,102 @@ void SearchMissionRos::onLockstep(const ros::WallTimerEvent&) {
   publishHold(done ? ros::TIME_MAX : next_tick_);
 }
 
+bool SearchMissionRos::detectionAcceptable(const PendingDetection& pd, int current_cell) {
+  const mrobot_msgs::CellDetection& d = pd.msg;
+  if (!d.vehicle.empty() && d.vehicle != params_.vehicle) {
+    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, "search",
+                                   "mrobot search: ignoring a detection from unknown vehicle '" << d.vehicle << "'");
+    ++rejected_;
+    return false;
+  }
+  const auto& grid = mission_->grid();
+  if (static_cast<int>(d.cell_index) >= grid.cellCount() || static_cast<int>(d.ix) >= grid.nx() ||
+      static_cast<int>(d.iy) >= grid.ny() ||
+      grid.index(static_cast<int>(d.ix), static_cast<int>(d.iy)) != static_cast<int>(d.cell_index)) {
+    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, "search",
+                                   "mrobot search: rejecting a detection for cell "
+                                       << d.cell_index << " (ix " << d.ix << ", iy " << d.iy
+                                       << ") outside or inconsistent with the " << grid.nx() << " x " << grid.ny()
+                                       << " grid");
+    ++rejected_;
+    return false;
+  }
+  if (mission_->finished()) {
+    ++rejected_;
+    return false;
+  }
+  if (static_cast<int>(d.cell_index) != mission_->nextCell()) {
+    // Looks come in plan order as the vehicle reaches each cell: any other cell has not been
+    // reached (a forged or stale detection).
+    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, "search",
+                                   "mrobot search: rejecting a detection for cell "
+                                       << d.cell_index << ", which the vehicle has not reached (next planned cell "
+                                       << mission_->nextCell() << ")");
+    ++rejected_;
+    return false;
+  }
+  if (!pd.reached) {
+    // The planned cell, but the vehicle's own position estimate has not been inside it since
+    // its last accepted look there: a look that cannot have happened yet.
+    ROS_WARN_STREAM_THROTTLE(5.0, "mrobot search: rejecting a detection for cell "
+                                      << d.cell_index
+                                      << ", which the vehicle has not reached (its position estimate had not been "
+                                         "inside it since its last look there; now in cell "
+                                      << current_cell << ")");
+    ++rejected_;
+    return false;
+  }
+  return true;
+}
+
+bool SearchMissionRos::applyDetections(const std::deque<PendingDetection>& batch, int current_cell,
+                                       const ros::Time& now) {
+  bool changed = false;
+  std::vector<int> looked;  // cells whose look was accepted in this batch
+  for (const auto& pd : batch) {
+    if (!detectionAcceptable(pd, current_cell)) continue;
+    const mrobot_msgs::CellDetection& d = pd.msg;
+    try {
+      mission_->addDetection({static_cast<int>(d.cell_index), static_cast<bool>(d.detected), d.p_d, d.p_f});
+      changed = true;
+      last_progress_ = now;
+      looked.push_back(static_cast<int>(d.cell_index));
+    } catch (const std::exception& e) {
+      ROS_WARN_STREAM_NAMED("search",
+                            "mrobot search: rejecting a detection for cell " << d.cell_index << ": " << e.what());
+      ++rejected_;
+    }
+  }
+  if (!looked.empty()) {  // another look at a cell needs the vehicle inside it again
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (int c : looked) entered_[static_cast<std::size_t>(c)] = c == current_cell_ ? kLookedInside : kNotReached;
+  }
+  return changed;
+}
+
+bool SearchMissionRos::planNextSegment(const ros::Time& now) {
+  try {
+    const auto& plan = mission_->planSegment();
+    ++plans_sent_;
+    last_progress_ = now;
+    ROS_INFO_STREAM_NAMED("search", "mrobot search: segment " << mission_->segmentIndex() << " planned, " << plan.size()
+                                                              << " looks (energy used " << mission_->energyUsed()
+                                                              << " of " << mission_->energyBudget() << ")");
+    if (mission_->finished()) {
+      state_ = "COMPLETE";
+    } else {
+      state_ = "SEARCHING";
+      publishPlan(now);
+    }
+    return true;
+  } catch (const std::exception& e) {
+    fault_ = e.what();
+    ROS_ERROR_STREAM_NAMED("search", "mrobot search: planning failed: " << fault_);
+    state_ = "FAILED";
+  }
+  return false;
+}
+
 void SearchMissionRos::tick() {
   const ros::Time now = ros::Time::now();
   if (!mission_) {
@@ -177,93 +273,13 @@ void SearchMissionRos::tick() {
     have_odom = have_odom_;
     current_cell = current_cell_;
   }
-  std::vector<int> looked;  // cells whose look was accepted in this batch
-  bool changed = false;
-  for (const auto& pd : batch) {
-    const mrobot_msgs::CellDetection& d = pd.msg;
-    if (!d.vehicle.empty() && d.vehicle != params_.vehicle) {
-      ROS_WARN_STREAM_THROTTLE_NAMED(5.0, "search",
-                                     "mrobot search: ignoring a detection from unknown vehicle '" << d.vehicle << "'");
-      ++rejected_;
-      continue;
-    }
-    const auto& grid = mission_->grid();
-    if (static_cast<int>(d.cell_index) >= grid.cellCount() || static_cast<int>(d.ix) >= grid.nx() ||
-        static_cast<int>(d.iy) >= grid.ny() ||
-        grid.index(static_cast<int>(d.ix), static_cast<int>(d.iy)) != static_cast<int>(d.cell_index)) {
-      ROS_WARN_STREAM_THROTTLE_NAMED(5.0, "search",
-                                     "mrobot search: rejecting a detection for cell "
-                                         << d.cell_index << " (ix " << d.ix << ", iy " << d.iy
-                                         << ") outside or inconsistent with the " << grid.nx() << " x " << grid.ny()
-                                         << " grid");
-      ++rejected_;
-      continue;
-    }
-    if (mission_->finished()) {
-      ++rejected_;
-      continue;
-    }
-    if (static_cast<int>(d.cell_index) != mission_->nextCell()) {
-      // Looks come in plan order as the vehicle reaches each cell: any other cell has not been
-      // reached (a forged or stale detection).
-      ROS_WARN_STREAM_THROTTLE_NAMED(5.0, "search",
-                                     "mrobot search: rejecting a detection for cell "
-                                         << d.cell_index << ", which the vehicle has not reached (next planned cell "
-                                         << mission_->nextCell() << ")");
-      ++rejected_;
-      continue;
-    }
-    if (!pd.reached) {
-      // The planned cell, but the vehicle's own position estimate has not been inside it since
-      // its last accepted look there: a look that cannot have happened yet.
-      ROS_WARN_STREAM_THROTTLE(5.0, "mrobot search: rejecting a detection for cell "
-                                        << d.cell_index
-                                        << ", which the vehicle has not reached (its position estimate had not been "
-                                           "inside it since its last look there; now in cell "
-                                        << current_cell << ")");
-      ++rejected_;
-      continue;
-    }
-    try {
-      mission_->addDetection({static_cast<int>(d.cell_index), static_cast<bool>(d.detected), d.p_d, d.p_f});
-      changed = true;
-      last_progress_ = now;
-      looked.push_back(static_cast<int>(d.cell_index));
-    } catch (const std::exception& e) {
-      ROS_WARN_STREAM_NAMED("search",
-                            "mrobot search: rejecting a detection for cell " << d.cell_index << ": " << e.what());
-      ++rejected_;
-    }
-  }
-  if (!looked.empty()) {  // another look at a cell needs the vehicle inside it again
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (int c : looked) entered_[static_cast<std::size_t>(c)] = c == current_cell_ ? kLookedInside : kNotReached;
-  }
+  bool changed = applyDetections(batch, current_cell, now);
   if (!have_odom && plans_sent_ == 0) {
     state_ = "WAIT_FOR_VEHICLE";
   } else if (mission_->finished()) {
     state_ = "COMPLETE";
   } else if (mission_->segmentComplete()) {
-    try {
-      const auto& plan = mission_->planSegment();
-      ++plans_sent_;
-      last_progress_ = now;
-      ROS_INFO_STREAM_NAMED("search", "mrobot search: segment " << mission_->segmentIndex() << " planned, "
-                                                                << plan.size() << " looks (energy used "
-                                                                << mission_->energyUsed() << " of "
-                                                                << mission_->energyBudget() << ")");
-      if (mission_->finished()) {
-        state_ = "COMPLETE";
-      } else {
-        state_ = "SEARCHING";
-        publishPlan(now);
-      }
-      changed = true;
-    } catch (const std::exception& e) {
-      fault_ = e.what();
-      ROS_ERROR_STREAM_NAMED("search", "mrobot search: planning failed: " << fault_);
-      state_ = "FAILED";
-    }
+    changed = planNextSegment(now) || changed;
   }
   if (state_ == "SEARCHING" && !last_progress_.isZero() && (now - last_progress_).toSec() > progress_timeout_s_) {
     fault_ = "no progress: no look accepted for " + std::to_string((now - last_progress_).toSec()) +

@@ -75,6 +75,13 @@ class SearchMissionRos : public MissionRos {
     bool reached;  // the cell was marked in entered_ when the detection arrived
   };
   std::deque<PendingDetection> pending_;
+  /** False (counted in rejected_, logged) for a detection from another vehicle, off the grid,
+   *  after the mission, or for a cell the vehicle has not reached. */
+  bool detectionAcceptable(const PendingDetection& pd, int current_cell);
+  /** Adds the acceptable detections of a batch to the mission; true if any was added. */
+  bool applyDetections(const std::deque<PendingDetection>& batch, int current_cell, const ros::Time& now);
+  /** Plans the next segment and publishes it; true if a plan was made (state_ FAILED if not). */
+  bool planNextSegment(const ros::Time& now);
   bool have_odom_ = false;
   /** Per cell, from the vehicle's position estimate: kReached once it has been inside the cell
    *  since its last accepted look there; kLookedInside after a look while it is still inside
