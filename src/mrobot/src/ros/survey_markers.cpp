@@ -53,15 +53,9 @@ visualization_msgs::Marker offsetFootprint(const std::string& ns, int id, const 
   return m;
 }
 
-}  // namespace
-
-visualization_msgs::MarkerArray makeSurveyMarkers(const SurveyMission& mission, const MarkerInputs& in,
-                                                  const ros::Time& stamp) {
-  visualization_msgs::MarkerArray arr;
-  const auto& cfg = mission.config();
-  const auto& cna = cfg.cna;
-  const TargetRegion region = mission.targetRegion();
-  // Target.
+// Target: the measured footprint's box and its stand-off, else the reported circle.
+void appendTargetMarkers(const TargetRegion& region, const MarkerInputs& in, const CnaConfig& cna,
+                         const ros::Time& stamp, visualization_msgs::MarkerArray& arr) {
   if (region.has_footprint) {
     auto t = makeMarker("target", 0, visualization_msgs::Marker::CUBE, stamp);
     const Footprint& fp = region.footprint;
@@ -80,6 +74,10 @@ visualization_msgs::MarkerArray makeSurveyMarkers(const SurveyMission& mission, 
     arr.markers.push_back(
         circle("cna_standoff", 0, region.centre, region.radius_m + cna.min_standoff_m, 0.0, stamp, 1.0f, 0.5f, 0.0f));
   }
+}
+
+void appendVehicleMarkers(const MarkerInputs& in, const CnaConfig& cna, const ros::Time& stamp,
+                          visualization_msgs::MarkerArray& arr) {
   // Vehicles and the CNA's distance constraints around the team-mates.
   const struct {
     const char* name;
@@ -112,27 +110,10 @@ visualization_msgs::MarkerArray makeSurveyMarkers(const SurveyMission& mission, 
     }
     ++id;
   }
-  arr.markers.push_back(
-      circle("cna_comms_range", 0, cna.command_ship, cna.comms_range_m, 0.0, stamp, 0.6f, 0.0f, 0.8f));
-  auto ship = makeMarker("command_ship", 0, visualization_msgs::Marker::CYLINDER, stamp);
-  ship.pose.position.x = cna.command_ship.x();
-  ship.pose.position.y = cna.command_ship.y();
-  ship.scale.x = ship.scale.y = 0.6;
-  ship.scale.z = 0.3;
-  rgba(&ship, 0.6f, 0.0f, 0.8f);
-  arr.markers.push_back(ship);
-  if (cfg.environment.bounded)
-    arr.markers.push_back(
-        circle("tank_wall", 0, cfg.environment.centre, cfg.environment.tank_radius_m, 0.0, stamp, 0.5f, 0.5f, 0.5f));
-  // The UUV's error bound as mRobot models it: a 2-sigma circle around its reported position
-  // (the CNA error model; the acoustic-range circle around the USV next to it).
-  const double sigma = mission.cna().modelledError("uuv");
-  if (in.uuv && sigma > 0.0)
-    arr.markers.push_back(circle("uuv_error_bound", 0, in.uuv->position.head<2>(), 2.0 * sigma, in.uuv->position.z(),
-                                 stamp, 1.0f, 0.5f, 0.0f));
-  if (in.usv)
-    arr.markers.push_back(circle("cna_acoustic_range", 0, in.usv->position.head<2>(), cna.acoustic_range_m, 0.0, stamp,
-                                 0.0f, 0.6f, 1.0f));
+}
+
+void appendCnaOptionMarkers(const SurveyMission& mission, const MarkerInputs& in, const ros::Time& stamp,
+                            visualization_msgs::MarkerArray& arr) {
   // Heading options of the last CNA step (green: chosen, grey: feasible, red: infeasible).
   const auto& opts = mission.lastCnaOptions();
   if (!opts.empty() && in.usv) {
@@ -160,6 +141,40 @@ visualization_msgs::MarkerArray makeSurveyMarkers(const SurveyMission& mission, 
     }
     arr.markers.push_back(lines);
   }
+}
+
+}  // namespace
+
+visualization_msgs::MarkerArray makeSurveyMarkers(const SurveyMission& mission, const MarkerInputs& in,
+                                                  const ros::Time& stamp) {
+  visualization_msgs::MarkerArray arr;
+  const auto& cfg = mission.config();
+  const auto& cna = cfg.cna;
+  const TargetRegion region = mission.targetRegion();
+  appendTargetMarkers(region, in, cna, stamp, arr);
+  appendVehicleMarkers(in, cna, stamp, arr);
+  arr.markers.push_back(
+      circle("cna_comms_range", 0, cna.command_ship, cna.comms_range_m, 0.0, stamp, 0.6f, 0.0f, 0.8f));
+  auto ship = makeMarker("command_ship", 0, visualization_msgs::Marker::CYLINDER, stamp);
+  ship.pose.position.x = cna.command_ship.x();
+  ship.pose.position.y = cna.command_ship.y();
+  ship.scale.x = ship.scale.y = 0.6;
+  ship.scale.z = 0.3;
+  rgba(&ship, 0.6f, 0.0f, 0.8f);
+  arr.markers.push_back(ship);
+  if (cfg.environment.bounded)
+    arr.markers.push_back(
+        circle("tank_wall", 0, cfg.environment.centre, cfg.environment.tank_radius_m, 0.0, stamp, 0.5f, 0.5f, 0.5f));
+  // The UUV's error bound as mRobot models it: a 2-sigma circle around its reported position
+  // (the CNA error model; the acoustic-range circle around the USV next to it).
+  const double sigma = mission.cna().modelledError("uuv");
+  if (in.uuv && sigma > 0.0)
+    arr.markers.push_back(circle("uuv_error_bound", 0, in.uuv->position.head<2>(), 2.0 * sigma, in.uuv->position.z(),
+                                 stamp, 1.0f, 0.5f, 0.0f));
+  if (in.usv)
+    arr.markers.push_back(circle("cna_acoustic_range", 0, in.usv->position.head<2>(), cna.acoustic_range_m, 0.0, stamp,
+                                 0.0f, 0.6f, 1.0f));
+  appendCnaOptionMarkers(mission, in, stamp, arr);
   return arr;
 }
 
