@@ -87,6 +87,39 @@ TrackingMissionRos::TrackingMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh) 
   }
 }
 
+// The team: each UUV's odometry and waypoint output (from ~team), or the trial's fixed LBL beacons.
+void TrackingMissionRos::connectTeam() {
+  std::vector<std::string> names;
+  if (config_.solution == tracking_planner::Solution::kUuv) {
+    names = {"uuv1", "uuv2", "uuv3"};
+    pnh_.param("team", names, names);
+  } else {
+    for (std::size_t i = 0; i < config_.sensor_positions.size(); ++i) names.push_back("lbl" + std::to_string(i + 1));
+  }
+  if (names.size() != config_.sensor_positions.size())
+    throw std::invalid_argument(pnh_.resolveName("team") + " names " + std::to_string(names.size()) +
+                                " vehicles, the trial has " + std::to_string(config_.sensor_positions.size()));
+  team_.resize(names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    Member& m = team_[i];
+    m.name = names[i];
+    if (config_.solution == tracking_planner::Solution::kUuv) {
+      m.sub = nh_.subscribe<nav_msgs::Odometry>(
+          m.name + "/odom", 10, [this, i](const nav_msgs::Odometry::ConstPtr& o) { onMemberOdom(i, o); });
+      if (lead_->mobile()) {
+        if (lockstep_)
+          m.wp_srv = nh_.serviceClient<mrobot_msgs::SetWaypoints>(m.name + "/set_waypoints");
+        else
+          m.wp_pub = nh_.advertise<mrobot_msgs::WaypointList>(m.name + "/waypoints", 1, true);
+      }
+    } else {
+      m.s.p = config_.sensor_positions[i];  // fixed, surveyed beacons
+      m.s.valid = true;
+      m.s.stamp = ros::TIME_MAX;
+    }
+  }
+}
+
 void TrackingMissionRos::configure() {
   std::string trials_file = tracking_planner::defaultConfigDir() + "/trials.yaml";
   pnh_.param("trials_file", trials_file, trials_file);
@@ -127,35 +160,7 @@ void TrackingMissionRos::configure() {
       config_, seed_, tracking_planner::makePolicy(config_.policy, config_), nullptr, lead_options_);
   duration_s_ = lead_->duration();
 
-  std::vector<std::string> names;
-  if (config_.solution == tracking_planner::Solution::kUuv) {
-    names = {"uuv1", "uuv2", "uuv3"};
-    pnh_.param("team", names, names);
-  } else {
-    for (std::size_t i = 0; i < config_.sensor_positions.size(); ++i) names.push_back("lbl" + std::to_string(i + 1));
-  }
-  if (names.size() != config_.sensor_positions.size())
-    throw std::invalid_argument(pnh_.resolveName("team") + " names " + std::to_string(names.size()) +
-                                " vehicles, the trial has " + std::to_string(config_.sensor_positions.size()));
-  team_.resize(names.size());
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    Member& m = team_[i];
-    m.name = names[i];
-    if (config_.solution == tracking_planner::Solution::kUuv) {
-      m.sub = nh_.subscribe<nav_msgs::Odometry>(
-          m.name + "/odom", 10, [this, i](const nav_msgs::Odometry::ConstPtr& o) { onMemberOdom(i, o); });
-      if (lead_->mobile()) {
-        if (lockstep_)
-          m.wp_srv = nh_.serviceClient<mrobot_msgs::SetWaypoints>(m.name + "/set_waypoints");
-        else
-          m.wp_pub = nh_.advertise<mrobot_msgs::WaypointList>(m.name + "/waypoints", 1, true);
-      }
-    } else {
-      m.s.p = config_.sensor_positions[i];  // fixed, surveyed beacons
-      m.s.valid = true;
-      m.s.stamp = ros::TIME_MAX;
-    }
-  }
+  connectTeam();
   // the lead's modem: the ranges it receives (remapped to the channel's topic by the launch)
   range_sub_ = nh_.subscribe("ranges", 1000, &TrackingMissionRos::onRange, this);
   // evaluation only (the error reported in the status), never planning: the target's truth
@@ -254,6 +259,31 @@ bool TrackingMissionRos::inputsReady(const ros::Time& t) {
   return ranges_received_ >= channel_published_;
 }
 
+// The mission clock starts (t0_) once the team has reported and, if awaited, the scenario
+// has started; false (the clock held at its start, the wait reported) until then.
+bool TrackingMissionRos::startWhenReady(const ros::Time& now) {
+  bool team_ready = true;
+  double scenario_start;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& m : team_) team_ready = team_ready && m.s.valid;
+    scenario_start = scenario_start_;
+  }
+  const bool scenario_ok = !wait_for_scenario_ || scenario_start >= 0.0;
+  if (!team_ready || !scenario_ok) {
+    publishHold(ros::Time(0, 1));
+    if (now - last_status_ >= ros::Duration(1.0) || now < last_status_) {
+      last_status_ = now;
+      publishStatus(now, state_,
+                    team_ready ? "waiting for tracking/scenario_start" : "waiting for the team's odometry");
+    }
+    return false;
+  }
+  t0_ = wait_for_scenario_ ? std::max(scenario_start, 0.0) : now.toSec();
+  state_ = "TRACKING";
+  return true;
+}
+
 void TrackingMissionRos::tick() {
   const ros::Time now = ros::Time::now();
   if (now.isZero()) return;
@@ -280,27 +310,7 @@ void TrackingMissionRos::tick() {
     return;
   }
   if (finished_) return;
-  if (t0_ < 0.0) {
-    bool team_ready = true;
-    double scenario_start;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      for (const auto& m : team_) team_ready = team_ready && m.s.valid;
-      scenario_start = scenario_start_;
-    }
-    const bool scenario_ok = !wait_for_scenario_ || scenario_start >= 0.0;
-    if (!team_ready || !scenario_ok) {
-      publishHold(ros::Time(0, 1));
-      if (now - last_status_ >= ros::Duration(1.0) || now < last_status_) {
-        last_status_ = now;
-        publishStatus(now, state_,
-                      team_ready ? "waiting for tracking/scenario_start" : "waiting for the team's odometry");
-      }
-      return;
-    }
-    t0_ = wait_for_scenario_ ? std::max(scenario_start, 0.0) : now.toSec();
-    state_ = "TRACKING";
-  }
+  if (t0_ < 0.0 && !startWhenReady(now)) return;
   // The engine's events: planning and error samples, every period of mission time (all
   // that are due; under lockstep the clock stops at each, so that is one).
   for (;;) {

@@ -71,6 +71,8 @@ class TrackingMissionRos : public MissionRos {
     State s;
   };
   void configure();
+  void connectTeam();                         ///< the team members' topics (UUVs) or fixed positions (LBL)
+  bool startWhenReady(const ros::Time& now);  ///< starts the mission clock once team and scenario are ready
   static bool toState(const nav_msgs::Odometry& m, State& out);
   void onRange(const mrobot_msgs::RangeMeasurement::ConstPtr& m);
   void onMemberOdom(std::size_t i, const nav_msgs::Odometry::ConstPtr& m);
