@@ -35,6 +35,9 @@ int nearestDirection(double heading) {
 
 EnergyQLearner::EnergyQLearner(const QLearningConfig& config) : config_(config) { validate(config_); }
 
+// Kept whole: the episode loop and the greedy rollout share this call's lazily drawn Q rows
+// (row, row_max, row_arg, the 16-bit draw buffer) and run per replan; split, they would pass
+// that state on every step.
 QLearningResult EnergyQLearner::learnPath(int nx, int ny, double cell_size_m, const std::vector<double>& reward,
                                           const std::vector<double>& reward_after, int start, int goal,
                                           double start_heading_rad, const EnergyModel& energy, double price,

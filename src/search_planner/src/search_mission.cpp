@@ -57,6 +57,7 @@ void rejectUnknown(const YAML::Node& node, const std::string& prefix, const std:
   }
 }
 
+// One flat table of key reads per YAML section, each section closed by its unknown-key check: long, not complex.
 MissionConfig overlay(const YAML::Node& root, const MissionConfig& base) {
   MissionConfig c = base;
   if (!root || root.IsNull()) return c;
