@@ -332,13 +332,8 @@ void TrackingMissionRos::tick() {
   }
 }
 
-void TrackingMissionRos::runEvent(double t) {
-  const ros::Time now = ros::Time::now();
-  std::deque<mrobot_msgs::RangeMeasurement> batch;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    batch.swap(pending_);
-  }
+// Hands the received ranges to the lead (mission time t [s]), warning about the ones it refuses.
+void TrackingMissionRos::forwardReports(const std::deque<mrobot_msgs::RangeMeasurement>& batch, double t) {
   for (const auto& r : batch) {
     int source = -1;
     for (std::size_t i = 0; i < team_.size(); ++i)
@@ -363,6 +358,16 @@ void TrackingMissionRos::runEvent(double t) {
                                          << " s");
     }
   }
+}
+
+void TrackingMissionRos::runEvent(double t) {
+  const ros::Time now = ros::Time::now();
+  std::deque<mrobot_msgs::RangeMeasurement> batch;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    batch.swap(pending_);
+  }
+  forwardReports(batch, t);
   try {
     lead_->advanceTo(t);
   } catch (const std::exception& e) {
@@ -523,6 +528,11 @@ void TrackingMissionRos::publishOutputs(const ros::Time& now, double t) {
     estimate_pose_pub_.publish(pc);
   }
 
+  publishVisuals(s, e.header, now, t);
+}
+
+void TrackingMissionRos::publishVisuals(const tracking_planner::TrackerState& s, const std_msgs::Header& header,
+                                        const ros::Time& now, double t) {
   // the particle cloud, the estimate's path and the markers are for the eye (rviz, replay):
   // published every visual_period_s of sim time, and at the end, not at every event
   const bool visual =
@@ -532,7 +542,7 @@ void TrackingMissionRos::publishOutputs(const ros::Time& now, double t) {
   const auto& particles = lead_->tracker().filter().particles();
   if (!particles.empty() && particles_published_ > 0) {
     geometry_msgs::PoseArray pa;
-    pa.header = e.header;
+    pa.header = header;
     const std::size_t stride =
         std::max<std::size_t>(1, particles.size() / static_cast<std::size_t>(particles_published_));
     for (std::size_t i = 0; i < particles.size(); i += stride) {
@@ -546,7 +556,7 @@ void TrackingMissionRos::publishOutputs(const ros::Time& now, double t) {
   if (s.initialized && (estimate_path_.empty() || t - estimate_path_.back().first >= 10.0)) {
     estimate_path_.emplace_back(t, s.position);
     nav_msgs::Path path;
-    path.header = e.header;
+    path.header = header;
     for (const auto& [tt, p] : estimate_path_) {
       geometry_msgs::PoseStamped ps;
       ps.header.frame_id = frame_;

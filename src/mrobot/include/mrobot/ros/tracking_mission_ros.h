@@ -82,9 +82,13 @@ class TrackingMissionRos : public MissionRos {
   void tick();
   bool inputsReady(const ros::Time& t);
   void runEvent(double t);
+  void forwardReports(const std::deque<mrobot_msgs::RangeMeasurement>& batch, double t);
   void sendPlan(const tracking_planner::TeamPlan& plan, const ros::Time& now);
   void publishHold(const ros::Time& until);
   void publishOutputs(const ros::Time& now, double t);
+  /** The particle cloud, the estimate's path and the markers, every visual_period_s of sim time. */
+  void publishVisuals(const tracking_planner::TrackerState& s, const std_msgs::Header& header, const ros::Time& now,
+                      double t);
   void publishMarkers(const ros::Time& now);
   void publishStatus(const ros::Time& now, const std::string& state, const std::string& message);
   void stopVehicles() override;
