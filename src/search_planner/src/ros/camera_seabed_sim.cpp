@@ -11,6 +11,7 @@ namespace sp = search_planner;
 
 namespace search_planner {
 
+// Flat parameter reads (grid, targets, camera) and then the topics: long, not complex.
 CameraSeabedSim::CameraSeabedSim(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh) {
   pnh.param<std::string>("vehicle", vehicle_, "uuv1");
 
