@@ -13,13 +13,13 @@ std::string defaultConfigDir() {
     throw std::runtime_error(
         "package tracking_planner not found (is ROS_PACKAGE_PATH set? source devel/setup.bash or "
         "<prefix>/setup.bash), so the shipped trials cannot be located: name a trials file instead "
-        "(--trials FILE, ~trials_file)");
+        "(--trials-file FILE, ~trials_file)");
   const std::filesystem::path dir = std::filesystem::path(pkg) / "config";
   std::error_code ec;
   if (!std::filesystem::is_regular_file(dir / "trials.yaml", ec))
     throw std::runtime_error("no trials.yaml in " + dir.string() +
                              " (the shipped config/tracking of package tracking_planner): name a trials "
-                             "file instead (--trials FILE, ~trials_file)");
+                             "file instead (--trials-file FILE, ~trials_file)");
   return dir.string();
 }
 
