@@ -40,7 +40,7 @@ set(TP_CORE_SOURCES
   src/detection_model.cpp
   src/trilateration.cpp
   src/particle_filter.cpp
-  src/world.cpp
+  src/trial_world.cpp
   src/acoustic_channel.cpp
   src/target_tracker.cpp
   src/pcrlb.cpp

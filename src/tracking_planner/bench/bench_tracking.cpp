@@ -62,7 +62,7 @@ BENCHMARK(BM_Trilaterate)->Unit(benchmark::kMicrosecond);
 static void BM_LblTrial(benchmark::State& st) {
   static const TrialSet set = loadTrials(defaultConfigDir() + "/trials.yaml");
   static const auto det = makeInformationOptimalDetectionModel(4, 0.5);
-  const MissionConfig cfg = set.byId(static_cast<int>(st.range(0))).forSolution(Solution::kLbl);
+  const TrackingMissionConfig cfg = set.byId(static_cast<int>(st.range(0))).forSolution(Solution::kLbl);
   std::uint64_t seed = 1;
   for (auto _ : st) {
     TrackingMission m(cfg, seed++, nullptr, det);

@@ -41,7 +41,7 @@ struct Fixture {
   tp::SnrFunction snr;
   tp::PayoutFunction payout;
   std::unique_ptr<tp::TrackingPlanner> planner;
-  tp::PlanRequest request;
+  tp::TeamPlanRequest request;
 };
 
 Fixture& fixture() {
@@ -87,7 +87,7 @@ void BM_QLearningThreeUuvs(benchmark::State& state) {
   for (const auto& g : sel.goals) {
     goals.push_back(g.cell);
   }
-  tp::MultiQLearningPlanner q{tp::QLearningConfig()};
+  tp::MultiQLearningPlanner q{tp::MultiQLearningConfig()};
   std::mt19937_64 rng(1);
   for (auto _ : state) {
     auto paths = q.plan(maps, f.request.uuv_positions_m, goals, rng);
@@ -118,7 +118,7 @@ void BM_ReachRateVsProgressReward(benchmark::State& state) {
   double extra_cells = 0.0;
   for (auto _ : state) {
     for (int sc = 0; sc < 8; ++sc) {
-      tp::PlanRequest r;
+      tp::TeamPlanRequest r;
       r.uuv_positions_m = {{700, 700}, {700, 2700}, {2000, 2000}};
       if (sc % 2 != 0) {
         r.uuv_positions_m = {{1500, 700}, {1500, 2700}, {5700, 3000}};  // Table 5.2 conf. 2

@@ -30,7 +30,7 @@
 
 #include "tracking_planner/tracking_vehicles.h"
 #include "tracking_planner/trial_config.h"
-#include "tracking_planner/world.h"
+#include "tracking_planner/trial_world.h"
 #include <vehicle_sims/process_lifetime.h>
 #include <vehicle_sims/master_watch.h>
 
@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
   vehicle_sims::watchMaster();    // a restarted master: this node registers again
   ros::init(argc, argv, "tracking_scenario");
   ros::NodeHandle nh, pnh("~");
-  tracking_planner::MissionConfig cfg;
+  tracking_planner::TrackingMissionConfig cfg;
   tracking_planner::WorldDatum datum;
   std::vector<std::string> team{"uuv1", "uuv2", "uuv3"};
   std::string target_name = "target";

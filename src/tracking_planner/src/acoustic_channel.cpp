@@ -28,7 +28,7 @@ bool AcousticChannel::commLinkUp(double distance_m) const {
 }
 
 double AcousticChannel::targetDetectionProbability(double range_m, double aspect_rad) const {
-  const OperatingPoint op = detection_->operatingPoint(model_.activeSnrDb(range_m, aspect_rad));
+  const DetectionOperatingPoint op = detection_->operatingPoint(model_.activeSnrDb(range_m, aspect_rad));
   return std::max(0.0, op.p_d - op.p_f);
 }
 
@@ -52,7 +52,7 @@ PingOutcome AcousticChannel::ping(int source, const Eigen::Vector2d& source_posi
   const double aspect =
       aspectAngleRad(pt.x(), pt.y(), target.heading_at(o.reflection_time_s), source_position.x(), source_position.y());
   o.snr_db = model_.activeSnrDb(o.true_range_m, aspect);
-  const OperatingPoint op = detection_->operatingPoint(o.snr_db);
+  const DetectionOperatingPoint op = detection_->operatingPoint(o.snr_db);
   o.p_d = op.p_d;
   o.p_f = op.p_f;
   std::uniform_real_distribution<double> u01(0.0, 1.0);

@@ -20,12 +20,12 @@ TabulatedDetectionModel::TabulatedDetectionModel(std::shared_ptr<const Detection
   for (int i = 0; i < n; ++i) table_.push_back(inner->operatingPoint(min_db + i * step_db));
 }
 
-OperatingPoint TabulatedDetectionModel::operatingPoint(double snr_db) const {
+DetectionOperatingPoint TabulatedDetectionModel::operatingPoint(double snr_db) const {
   if (std::isnan(snr_db)) throw std::invalid_argument("TabulatedDetectionModel: snr_db is NaN");
   const double u = (std::clamp(snr_db, min_db_, max_db_) - min_db_) / step_db_;
   const int i = std::min(static_cast<int>(u), static_cast<int>(table_.size()) - 2);
   const double f = std::clamp(u - i, 0.0, 1.0);
-  OperatingPoint p;
+  DetectionOperatingPoint p;
   p.p_d = (1.0 - f) * table_[i].p_d + f * table_[i + 1].p_d;
   p.p_f = (1.0 - f) * table_[i].p_f + f * table_[i + 1].p_f;
   return p;
@@ -37,12 +37,12 @@ namespace {
 class SearchPlannerDetectionModel : public DetectionModel {
  public:
   SearchPlannerDetectionModel(int dof, double prior) : optimizer_(dof), prior_(prior) {}
-  OperatingPoint operatingPoint(double snr_db) const override {
+  DetectionOperatingPoint operatingPoint(double snr_db) const override {
     if (std::isnan(snr_db)) throw std::invalid_argument("detection model: snr_db is NaN");
     // Linear SNR of the ping (Eq. 5.3 gives dB); the ROC saturates long before 1e6.
     const double snr_linear = std::min(std::pow(10.0, snr_db / 10.0), 1e6);
     const search_planner::OperatingPoint op = optimizer_.optimise(snr_linear, prior_, 1);
-    OperatingPoint out;
+    DetectionOperatingPoint out;
     out.p_d = op.p_d;
     out.p_f = op.p_f;
     return out;

@@ -116,7 +116,7 @@ void checkPlanInputs(const std::vector<PayoutMap>& maps, const Eigen::Vector2d& 
 }
 
 Problem makeProblem(const std::vector<PayoutMap>& maps, const Eigen::Vector2d& uuv_position_m, const CellIndex& goal,
-                    const QLearningConfig& config) {
+                    const MultiQLearningConfig& config) {
   const MapGrid& grid = maps.front().grid;
   Problem P;
   P.maps = &maps;
@@ -183,7 +183,7 @@ double maxAllowedQ(const Problem& P, const QTable& Q, bool forbid, std::size_t s
 }
 
 // One epsilon-greedy episode of Algorithm 3 from the start cell, updating Q by Eq. 4.32.
-void runEpisode(const Problem& P, const QLearningConfig& config, QTable& Q, std::mt19937_64& rng,
+void runEpisode(const Problem& P, const MultiQLearningConfig& config, QTable& Q, std::mt19937_64& rng,
                 std::uniform_real_distribution<double>& unit) {
   const bool forbid = config.forbid_standoff;
   std::array<int, kNumActions> acts{};
@@ -213,7 +213,7 @@ void runEpisode(const Problem& P, const QLearningConfig& config, QTable& Q, std:
 
 // Learns Q from a random start table until the greedy path is stable over stable_checks
 // checks (or max_episodes); sets result.episodes and result.converged.
-QTable learnQ(const Problem& P, const QLearningConfig& config, std::mt19937_64& rng, UuvPath& result) {
+QTable learnQ(const Problem& P, const MultiQLearningConfig& config, std::mt19937_64& rng, UuvPath& result) {
   std::uniform_real_distribution<double> init(0.0, config.q_init_max);
   QTable Q(P.grid.size() * kNumActions);
   for (double& q : Q) {
@@ -290,7 +290,7 @@ void describePath(const Problem& P, const Eigen::Vector2d& uuv_position_m, const
 
 }  // namespace
 
-void QLearningConfig::validate() const {
+void MultiQLearningConfig::validate() const {
   require(std::isfinite(gamma) && gamma >= 0.0 && gamma < 1.0, "gamma must be in [0, 1)");
   require(std::isfinite(reward_gain) && reward_gain > 0.0, "reward_gain must be > 0");
   require(std::isfinite(epsilon) && epsilon >= 0.0 && epsilon <= 1.0, "epsilon must be in [0, 1]");
@@ -347,7 +347,9 @@ std::vector<double> geodesicDistanceToGoal(const PayoutMap& map, const CellIndex
   return d;
 }
 
-MultiQLearningPlanner::MultiQLearningPlanner(const QLearningConfig& config) : config_(config) { config_.validate(); }
+MultiQLearningPlanner::MultiQLearningPlanner(const MultiQLearningConfig& config) : config_(config) {
+  config_.validate();
+}
 
 std::vector<UuvPath> MultiQLearningPlanner::plan(const std::vector<PayoutMap>& maps,
                                                  const std::vector<Eigen::Vector2d>& uuv_positions_m,

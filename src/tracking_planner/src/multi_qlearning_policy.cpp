@@ -180,7 +180,7 @@ MultiQLearningPolicyConfig multiQLearningPolicyConfigFromYaml(const std::string&
   return c;
 }
 
-MultiQLearningPolicyConfig multiQLearningPolicyConfigFromMission(const MissionConfig& mission) {
+MultiQLearningPolicyConfig multiQLearningPolicyConfigFromMission(const TrackingMissionConfig& mission) {
   MultiQLearningPolicyConfig c = multiQLearningPolicyConfigFromYaml(mission.planner_yaml);
   // ts = cell / UUV speed uses the mission's UUV speed (Sec. 5.1.3); 0 = stationary UUVs,
   // for which the Table 5.1 2 kn default is kept (the policy is then never asked to move).
@@ -246,7 +246,7 @@ std::optional<TeamPlan> MultiQLearningPolicy::plan(const PlanningContext& ctx) {
     return std::nullopt;
   }
 
-  PlanRequest req;
+  TeamPlanRequest req;
   req.time_s = ctx.t_s;
   req.uuv_positions_m = ctx.uuv_positions;
   req.estimate = est;
@@ -283,7 +283,7 @@ std::optional<TeamPlan> MultiQLearningPolicy::plan(const PlanningContext& ctx) {
   return out;
 }
 
-std::shared_ptr<UuvMotionPolicy> makeMultiQLearningPolicy(const MissionConfig& config) {
+std::shared_ptr<UuvMotionPolicy> makeMultiQLearningPolicy(const TrackingMissionConfig& config) {
   return std::make_shared<MultiQLearningPolicy>(multiQLearningPolicyConfigFromMission(config));
 }
 

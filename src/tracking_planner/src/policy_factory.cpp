@@ -6,7 +6,7 @@
 
 namespace tracking_planner {
 
-std::shared_ptr<UuvMotionPolicy> makePolicy(const std::string& name, const MissionConfig& config) {
+std::shared_ptr<UuvMotionPolicy> makePolicy(const std::string& name, const TrackingMissionConfig& config) {
   if (name == "stationary") return std::make_shared<StationaryPolicy>();
   if (name == "qlearning") return makeMultiQLearningPolicy(config);  // Algorithm 3
   throw std::invalid_argument("unknown policy '" + name + "' (expected stationary | qlearning)");

@@ -235,7 +235,7 @@ double TargetTracker::cycleLogLikelihood(const std::vector<RangeReport>& reps, c
     const double norm = 1.0 / (std::sqrt(kTwoPi) * r.sigma_m);
     const double d = std::hypot(x - src.x(), y - src.y());
     const double aspect = aspectAngleRad(x, y, heading_rad, src.x(), src.y());
-    const OperatingPoint op = sensor_->detection().operatingPoint(sensor_->acoustics().activeSnrDb(d, aspect));
+    const DetectionOperatingPoint op = sensor_->detection().operatingPoint(sensor_->acoustics().activeSnrDb(d, aspect));
     const double p_t = std::max(0.0, op.p_d - op.p_f);
     double lik;
     if (r.detected) {

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "tracking_planner/world.h"
+#include "tracking_planner/trial_world.h"
 
 namespace tracking_planner {
 namespace {
 
-const MissionConfig& validated(const MissionConfig& c) {
+const TrackingMissionConfig& validated(const TrackingMissionConfig& c) {
   c.validate();
   return c;
 }
@@ -19,7 +19,8 @@ const LeadOptions& validated(const LeadOptions& o) {
   return o;
 }
 
-std::shared_ptr<const DetectionModel> orDefault(std::shared_ptr<const DetectionModel> d, const MissionConfig& c) {
+std::shared_ptr<const DetectionModel> orDefault(std::shared_ptr<const DetectionModel> d,
+                                                const TrackingMissionConfig& c) {
   return d ? d : makeInformationOptimalDetectionModel(c.detection_dof, c.detection_prior);
 }
 
@@ -35,7 +36,7 @@ std::uint64_t deriveSeed(std::uint64_t seed, SeedStream stream) {
   return (static_cast<std::uint64_t>(out[0]) << 32) | out[1];
 }
 
-double missionDuration(const MissionConfig& config) {
+double missionDuration(const TrackingMissionConfig& config) {
   const ScriptedTarget target(config.trajectory, config.target_speed_mps);
   return std::min(config.max_duration_s, target.endTime());
 }
@@ -67,8 +68,9 @@ std::string toString(ReportVerdict v) {
   return "?";
 }
 
-TrackingLead::TrackingLead(const MissionConfig& config, std::uint64_t seed, std::shared_ptr<UuvMotionPolicy> policy,
-                           std::shared_ptr<const DetectionModel> detection, const LeadOptions& options)
+TrackingLead::TrackingLead(const TrackingMissionConfig& config, std::uint64_t seed,
+                           std::shared_ptr<UuvMotionPolicy> policy, std::shared_ptr<const DetectionModel> detection,
+                           const LeadOptions& options)
     : config_(validated(config)),
       options_(validated(options)),
       policy_(policy ? std::move(policy) : std::make_shared<StationaryPolicy>()),

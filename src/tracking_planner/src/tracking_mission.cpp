@@ -9,12 +9,13 @@
 namespace tracking_planner {
 namespace {
 
-const MissionConfig& validated(const MissionConfig& c) {
+const TrackingMissionConfig& validated(const TrackingMissionConfig& c) {
   c.validate();
   return c;
 }
 
-std::shared_ptr<const DetectionModel> orDefault(std::shared_ptr<const DetectionModel> d, const MissionConfig& c) {
+std::shared_ptr<const DetectionModel> orDefault(std::shared_ptr<const DetectionModel> d,
+                                                const TrackingMissionConfig& c) {
   return d ? d : makeInformationOptimalDetectionModel(c.detection_dof, c.detection_prior);
 }
 
@@ -22,7 +23,7 @@ constexpr double kEps = 1e-9;
 
 }  // namespace
 
-TrackingMission::TrackingMission(const MissionConfig& config, std::uint64_t seed,
+TrackingMission::TrackingMission(const TrackingMissionConfig& config, std::uint64_t seed,
                                  std::shared_ptr<UuvMotionPolicy> policy,
                                  std::shared_ptr<const DetectionModel> detection)
     : config_(validated(config)),
@@ -146,7 +147,7 @@ void TrackingMission::doPlan() {
 }
 
 void TrackingMission::doSample() {
-  MissionSample s;
+  TrackingSample s;
   s.t_s = t_;
   s.truth = target_pos_ + target_vel_ * (t_ - grid_t_);
   const TrackerState e = lead_.tracker().state();

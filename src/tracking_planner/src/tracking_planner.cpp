@@ -107,7 +107,7 @@ std::vector<LookaheadLevel> TrackingPlanner::predictLevels(const TargetEstimate&
                                  cellCrossingTime(), config_.lookahead.num_levels);
 }
 
-const TrackingPlan& TrackingPlanner::plan(const PlanRequest& request, std::mt19937_64& rng) {
+const TrackingPlan& TrackingPlanner::plan(const TeamPlanRequest& request, std::mt19937_64& rng) {
   require(std::isfinite(request.time_s), "request.time_s is not finite");
   require(!request.uuv_positions_m.empty(), "request.uuv_positions_m is empty");
   for (std::size_t j = 0; j < request.uuv_positions_m.size(); ++j) {

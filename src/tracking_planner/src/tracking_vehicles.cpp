@@ -3,11 +3,11 @@
 #include <cmath>
 
 #include "tracking_planner/tracking_lead.h"
-#include "tracking_planner/world.h"
+#include "tracking_planner/trial_world.h"
 
 namespace tracking_planner {
 
-vehicle_sims::UuvConfig uuvModelConfig(const MissionConfig& config) {
+vehicle_sims::UuvConfig uuvModelConfig(const TrackingMissionConfig& config) {
   vehicle_sims::UuvConfig u;
   const double v = config.uuv_speed_mps > 0.0 ? config.uuv_speed_mps : u.cruise_speed_mps;
   u.cruise_speed_mps = v;
@@ -26,7 +26,7 @@ vehicle_sims::UuvConfig uuvModelConfig(const MissionConfig& config) {
   return u;
 }
 
-vehicle_sims::Pose sensorStartPose(const MissionConfig& config, std::size_t i) {
+vehicle_sims::Pose sensorStartPose(const TrackingMissionConfig& config, std::size_t i) {
   vehicle_sims::Pose p;
   p.x = config.sensor_positions.at(i).x();
   p.y = config.sensor_positions.at(i).y();
@@ -35,7 +35,7 @@ vehicle_sims::Pose sensorStartPose(const MissionConfig& config, std::size_t i) {
   return p;
 }
 
-vehicle_sims::Pose targetStartPose(const MissionConfig& config) {
+vehicle_sims::Pose targetStartPose(const TrackingMissionConfig& config) {
   const ScriptedTarget target(config.trajectory, config.target_speed_mps);
   const Eigen::Vector2d s = target.positionAt(0.0);
   vehicle_sims::Pose p;
@@ -46,7 +46,7 @@ vehicle_sims::Pose targetStartPose(const MissionConfig& config) {
   return p;
 }
 
-std::vector<vehicle_sims::Waypoint> targetWaypoints(const MissionConfig& config) {
+std::vector<vehicle_sims::Waypoint> targetWaypoints(const TrackingMissionConfig& config) {
   const ScriptedTarget target(config.trajectory, config.target_speed_mps);
   const double duration = missionDuration(config);
   constexpr double kRadiusM = 1.0;
@@ -68,7 +68,7 @@ std::vector<vehicle_sims::Waypoint> targetWaypoints(const MissionConfig& config)
   return out;
 }
 
-vehicle_sims::TargetConfig targetModelConfig(const MissionConfig& config) {
+vehicle_sims::TargetConfig targetModelConfig(const TrackingMissionConfig& config) {
   vehicle_sims::TargetConfig c;
   c.mode = vehicle_sims::TargetConfig::Mode::Waypoints;
   c.speed_mps = config.target_speed_mps;
@@ -79,7 +79,7 @@ vehicle_sims::TargetConfig targetModelConfig(const MissionConfig& config) {
   return c;
 }
 
-std::vector<vehicle_sims::Waypoint> uuvWaypoints(const MissionConfig& config,
+std::vector<vehicle_sims::Waypoint> uuvWaypoints(const TrackingMissionConfig& config,
                                                  const std::vector<Eigen::Vector2d>& list) {
   std::vector<vehicle_sims::Waypoint> out;
   out.reserve(list.size());

@@ -77,7 +77,7 @@ std::vector<Eigen::Vector2d> points(const YAML::Node& n, const std::string& wher
   return out;
 }
 
-void applyMission(const YAML::Node& n, MissionConfig& c, const std::string& w) {
+void applyMission(const YAML::Node& n, TrackingMissionConfig& c, const std::string& w) {
   checkKeys(n, w,
             {"ping_period_s", "first_ping_s", "max_duration_s", "sample_period_s", "planning_period_s",
              "waypoint_acceptance_m", "lead_index", "detection_dof", "detection_prior", "policy", "lost_sensor",
@@ -187,7 +187,7 @@ void applyPcrlb(const YAML::Node& n, PcrlbConfig& c, const std::string& w) {
 }
 
 /** Apply a `defaults`/`overrides` map (sections mission, acoustics, ...). */
-void applySections(const YAML::Node& n, MissionConfig& c, YAML::Node& planner, const std::string& w) {
+void applySections(const YAML::Node& n, TrackingMissionConfig& c, YAML::Node& planner, const std::string& w) {
   if (!n) return;
   checkKeys(n, w, {"mission", "acoustics", "channel", "tracker", "pcrlb", "planner"});
   applyMission(n["mission"], c, w + ".mission");
@@ -248,7 +248,7 @@ class Dump {
 
 }  // namespace
 
-std::string dumpMissionConfig(const MissionConfig& c) {
+std::string dumpMissionConfig(const TrackingMissionConfig& c) {
   Dump d;
   d.em << YAML::BeginMap;
   d.begin("trial");
@@ -363,7 +363,7 @@ Solution solutionFromString(const std::string& s) {
 
 std::string toString(Solution s) { return s == Solution::kLbl ? "lbl" : "uuv"; }
 
-void MissionConfig::validate() const {
+void TrackingMissionConfig::validate() const {
   const std::string w = "trial " + std::to_string(trial_id);
   acoustics.validate();
   channel.validate();
@@ -401,8 +401,8 @@ void MissionConfig::validate() const {
   boundary.validate(w + " boundary");
 }
 
-MissionConfig TrialSpec::forSolution(Solution s) const {
-  MissionConfig c = base;
+TrackingMissionConfig TrialSpec::forSolution(Solution s) const {
+  TrackingMissionConfig c = base;
   c.solution = s;
   if (s == Solution::kLbl || !(c.uuv_speed_mps > 0.0)) {
     c.policy = "stationary";
@@ -519,7 +519,7 @@ TrialSet loadTrialsChain(const std::string& trials_file, std::vector<std::string
     set.datum.validate(wd);
   }
 
-  MissionConfig defaults;
+  TrackingMissionConfig defaults;
   YAML::Node planner_defaults(YAML::NodeType::Map);
   defaults.boundary.vertices = points(w["boundary"], world + ": boundary");
   applySections(w["defaults"], defaults, planner_defaults, world + ": defaults");
@@ -546,7 +546,7 @@ TrialSet loadTrialsChain(const std::string& trials_file, std::vector<std::string
     get(t, "environment", spec.environment_name, where);
     get(t, "target_speed_kn", spec.target_speed_kn, where);
     get(t, "uuv_speed_kn", spec.uuv_speed_kn, where);
-    MissionConfig c = defaults;
+    TrackingMissionConfig c = defaults;
     YAML::Node planner = YAML::Clone(planner_defaults);
     c.trial_id = spec.id;
     get(t, "description", c.description, where);

@@ -1,5 +1,5 @@
 // Fault trial ("beyond the thesis"): one UUV lost mid-mission, the team goes on with two.
-// MissionConfig::lost_sensor / lost_at_s, trials 38 (loss) and 39 (same trial, no loss) of
+// TrackingMissionConfig::lost_sensor / lost_at_s, trials 38 (loss) and 39 (same trial, no loss) of
 // config/tracking/trials.yaml.
 #include <gtest/gtest.h>
 
@@ -81,13 +81,13 @@ TEST_F(FaultTrial, BadLossSettingsThrowNamingTheField) {
   expectThrowMentioning(head + "tracker: {mode: ranges}, mission: {lost_sensor: 1, lost_at_s: -5}}}\n", "lost_at_s");
   // Trilateration needs 3 ranges per cycle: a 3-UUV team that loses one can never fix.
   expectThrowMentioning(head + "mission: {lost_sensor: 1, lost_at_s: 10}}}\n", "mode");
-  MissionConfig c = set_->byId(38).forSolution(Solution::kUuv);
+  TrackingMissionConfig c = set_->byId(38).forSolution(Solution::kUuv);
   c.lost_sensor = 7;
   EXPECT_THROW(TrackingMission(c, 1, nullptr, det_), std::invalid_argument);
 }
 
 TEST_F(FaultTrial, LostUuvStopsMovingAndReportingTheOthersGoOnAndTheMissionCompletes) {
-  const MissionConfig cfg = set_->byId(38).forSolution(Solution::kUuv);
+  const TrackingMissionConfig cfg = set_->byId(38).forSolution(Solution::kUuv);
   const double t_loss = cfg.lost_at_s;
   TrackingMission m(cfg, 1, makePolicy(cfg.policy, cfg), det_);
   m.step(t_loss - 1.0);
@@ -146,7 +146,7 @@ TEST_F(FaultTrial, LostUuvStopsMovingAndReportingTheOthersGoOnAndTheMissionCompl
 }
 
 TEST_F(FaultTrial, SameSeedSameResult) {
-  MissionConfig cfg = set_->byId(38).forSolution(Solution::kUuv);
+  TrackingMissionConfig cfg = set_->byId(38).forSolution(Solution::kUuv);
   cfg.max_duration_s = 3000.0;  // 1000 s past the loss is enough to compare
   TrackingMission a(cfg, 7, makePolicy(cfg.policy, cfg), det_);
   TrackingMission b(cfg, 7, makePolicy(cfg.policy, cfg), det_);
@@ -167,7 +167,7 @@ TEST_F(FaultTrial, SameSeedSameResult) {
 // most fields: a lost sensor and its time).
 TEST_F(FaultTrial, DumpedSectionsReadBackAsOverrides) {
   for (const int id : {1, 38}) {
-    const MissionConfig c = set_->byId(id).forSolution(Solution::kUuv);
+    const TrackingMissionConfig c = set_->byId(id).forSolution(Solution::kUuv);
     const std::string dump = dumpMissionConfig(c);
     YAML::Node sections = YAML::Load(dump);
     ASSERT_TRUE(sections["trial"]) << dump;
@@ -177,10 +177,10 @@ TEST_F(FaultTrial, DumpedSectionsReadBackAsOverrides) {
     em << YAML::BeginMap << YAML::Key << "base" << YAML::Value << (defaultConfigDir() + "/trials.yaml") << YAML::Key
        << "overrides" << YAML::Value << sections << YAML::EndMap;
     const std::string path = writeTemp("tp_dump_overrides.yaml", em.c_str());
-    const MissionConfig r = loadTrials(path).byId(id).forSolution(Solution::kUuv);
+    const TrackingMissionConfig r = loadTrials(path).byId(id).forSolution(Solution::kUuv);
     EXPECT_EQ(dumpMissionConfig(r), dump) << "trial " << id;
   }
-  MissionConfig c = set_->byId(1).forSolution(Solution::kUuv);
+  TrackingMissionConfig c = set_->byId(1).forSolution(Solution::kUuv);
   c.tracker.filter.num_particles += 1;  // the dump follows the values
   EXPECT_NE(dumpMissionConfig(c), dumpMissionConfig(set_->byId(1).forSolution(Solution::kUuv)));
   EXPECT_NE(dumpMissionConfig(c).find("ping_period_s: 10.0"), std::string::npos) << dumpMissionConfig(c);

@@ -11,7 +11,7 @@
 #include "tracking_planner/policy.h"
 #include "tracking_planner/tracking_mission.h"
 #include "tracking_planner/trial_config.h"
-#include "tracking_planner/world.h"
+#include "tracking_planner/trial_world.h"
 #include "vehicle_sims/angles.h"
 
 using namespace tracking_planner;
@@ -198,7 +198,7 @@ TEST(Pcrlb, ThreeRangesBoundMatchesTrilaterationCovariance) {
 }
 
 TEST_F(Fixture, LblTrialSameSeedIdenticalRun) {
-  MissionConfig cfg = set_->byId(4).forSolution(Solution::kLbl);
+  TrackingMissionConfig cfg = set_->byId(4).forSolution(Solution::kLbl);
   cfg.max_duration_s = 1500.0;
   auto runOnce = [&](std::uint64_t seed) {
     auto m = std::make_unique<TrackingMission>(cfg, seed, nullptr, det_);
@@ -221,7 +221,7 @@ TEST_F(Fixture, LblTracksWhileInRangeAndStepSizeDoesNotMatter) {
   // Trial 4 (3 kn, T1, configuration 1, NL 55): once the target is inside the beacon triangle
   // (x > 1000 m from t = 700 s; the first fixes at the edge of coverage are sparse) the
   // estimate is good.
-  MissionConfig cfg = set_->byId(4).forSolution(Solution::kLbl);
+  TrackingMissionConfig cfg = set_->byId(4).forSolution(Solution::kLbl);
   cfg.max_duration_s = 1000.0;
   TrackingMission m(cfg, 1, nullptr, det_);
   m.run();
@@ -265,7 +265,7 @@ class GoToPolicy : public UuvMotionPolicy {
 }  // namespace
 
 TEST_F(Fixture, PolicyMovesUuvsAtConfiguredSpeed) {
-  MissionConfig cfg = set_->byId(1).forSolution(Solution::kUuv);
+  TrackingMissionConfig cfg = set_->byId(1).forSolution(Solution::kUuv);
   cfg.max_duration_s = 200.0;
   auto pol = std::make_shared<GoToPolicy>();
   TrackingMission m(cfg, 1, pol, det_);
@@ -285,7 +285,7 @@ TEST_F(Fixture, PolicyMovesUuvsAtConfiguredSpeed) {
 TEST_F(Fixture, RangesModeWithSensorModelTracksAndStaysBounded) {
   // Range-likelihood option with the detection model: tracks inside the triangle like the
   // trilateration, and without any detections (NL 80, trial 10) the estimate does not run away.
-  MissionConfig cfg = set_->byId(4).forSolution(Solution::kLbl);
+  TrackingMissionConfig cfg = set_->byId(4).forSolution(Solution::kLbl);
   cfg.tracker.mode = MeasurementMode::kRangeLikelihood;
   cfg.max_duration_s = 1000.0;
   TrackingMission m(cfg, 1, nullptr, det_);
@@ -299,7 +299,7 @@ TEST_F(Fixture, RangesModeWithSensorModelTracksAndStaysBounded) {
     }
   }
   EXPECT_LT(std::sqrt(e2 / n), 15.0);
-  MissionConfig quiet = set_->byId(10).forSolution(Solution::kLbl);
+  TrackingMissionConfig quiet = set_->byId(10).forSolution(Solution::kLbl);
   quiet.tracker.mode = MeasurementMode::kRangeLikelihood;
   quiet.max_duration_s = 1500.0;
   quiet.acoustics.noise_level_db = 140.0;  // no target echo at any range in either acoustic reading

@@ -39,7 +39,7 @@ class QLearningTest : public ::testing::Test {
   }
 
   tp::LookaheadConfig lcfg_;
-  tp::QLearningConfig qcfg_;
+  tp::MultiQLearningConfig qcfg_;
   std::vector<tp::LookaheadLevel> levels_;
   std::vector<tp::PayoutMap> maps_;
   std::vector<Eigen::Vector2d> uuvs_;
@@ -103,7 +103,7 @@ TEST_F(QLearningTest, OffMapStartIsClampedToNearestCell) {
 TEST_F(QLearningTest, ThesisRewardOnlyReachesANearGoalAndFollowsLevelMaps) {
   // Pure Algorithm 3 reward (no progress term) on a 9 x 9 map (chapter 4 size): the goal is
   // the best cell of L_N, the level maps reward a band moving across the map.
-  tp::QLearningConfig cfg = qcfg_;
+  tp::MultiQLearningConfig cfg = qcfg_;
   cfg.progress_reward_bits = 0.0;
   cfg.min_episodes = 1500;
   cfg.max_episodes = 2000;
@@ -142,7 +142,7 @@ TEST_F(QLearningTest, GeodesicDistanceIsOctileInFreeSpaceAndDetoursTheStandoff) 
 }
 
 TEST_F(QLearningTest, BadInputIsRejected) {
-  tp::QLearningConfig bad = qcfg_;
+  tp::MultiQLearningConfig bad = qcfg_;
   bad.gamma = 1.0;
   EXPECT_THROW(tp::MultiQLearningPlanner{bad}, std::invalid_argument);
   bad = qcfg_;

@@ -335,7 +335,7 @@ TEST(PolicyConfig, BadKeysAndValuesThrowNamingTheKey) {
 
 TEST(PolicyConfig, MissionTrial1GivesTheQLearningPolicyWithTable51) {
   const tp::TrialSet set = tp::loadTrials(tp::defaultConfigDir() + "/trials.yaml");
-  const tp::MissionConfig m = set.byId(1).forSolution(tp::Solution::kUuv);
+  const tp::TrackingMissionConfig m = set.byId(1).forSolution(tp::Solution::kUuv);
   ASSERT_EQ(m.policy, "qlearning");
   const auto c = tp::multiQLearningPolicyConfigFromMission(m);
   EXPECT_EQ(c.planner.lookahead.num_levels, 7);
@@ -352,7 +352,7 @@ TEST(PolicyConfig, MissionTrial1GivesTheQLearningPolicyWithTable51) {
 // Inside the engine: the UUVs follow the plans towards the target (trial 1, first 400 s).
 TEST(PolicyInMission, UuvsCloseOnTheTargetAndReplan) {
   const tp::TrialSet set = tp::loadTrials(tp::defaultConfigDir() + "/trials.yaml");
-  tp::MissionConfig m = set.byId(1).forSolution(tp::Solution::kUuv);
+  tp::TrackingMissionConfig m = set.byId(1).forSolution(tp::Solution::kUuv);
   auto policy = std::make_shared<tp::MultiQLearningPolicy>(tp::multiQLearningPolicyConfigFromMission(m));
   tp::TrackingMission mission(m, 3, policy);
   const auto start = mission.sensorPositions();

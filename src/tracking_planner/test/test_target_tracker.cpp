@@ -61,7 +61,7 @@ class RangesTracker : public ::testing::Test {
     return c;
   }
   static std::unique_ptr<AcousticChannel> channel(int id) {
-    const MissionConfig m = set_->byId(id).forSolution(Solution::kUuv);
+    const TrackingMissionConfig m = set_->byId(id).forSolution(Solution::kUuv);
     return std::make_unique<AcousticChannel>(m.acoustics, m.channel, det_);
   }
   static TrialSet* set_;

@@ -23,13 +23,13 @@ class Lead : public ::testing::Test {
   static void SetUpTestSuite() { g_set = new TrialSet(loadTrials(defaultConfigDir() + "/trials.yaml")); }
   static void TearDownTestSuite() { delete g_set; }
   /** Trial 0, LBL (fixed beacons, trilateration). */
-  static MissionConfig config() { return g_set->byId(0).forSolution(Solution::kLbl); }
+  static TrackingMissionConfig config() { return g_set->byId(0).forSolution(Solution::kLbl); }
 };
 
 const Vector2d kTarget(2500.0, 1500.0);
 
 /** The exact ranges to kTarget of a ping at t_ping from the first n sensors, delivered 5 s later. */
-std::vector<RangeReport> cycle(const MissionConfig& c, double t_ping, std::size_t n = 3) {
+std::vector<RangeReport> cycle(const TrackingMissionConfig& c, double t_ping, std::size_t n = 3) {
   std::vector<RangeReport> out;
   for (std::size_t i = 0; i < std::min(n, c.sensor_positions.size()); ++i) {
     RangeReport r;
@@ -47,14 +47,14 @@ std::vector<RangeReport> cycle(const MissionConfig& c, double t_ping, std::size_
 }
 
 /** Ping cycles every 10 s from t0 (inclusive) to t1 (exclusive), each delivered 5 s after its ping. */
-void feed(TrackingLead& lead, const MissionConfig& c, double t0, double t1) {
+void feed(TrackingLead& lead, const TrackingMissionConfig& c, double t0, double t1) {
   for (double t = t0; t < t1 - 1e-9; t += 10.0) {
     for (const auto& r : cycle(c, t)) EXPECT_EQ(lead.addReport(r, t + 5.0), ReportVerdict::kAccepted);
     lead.advanceTo(t + 10.0);
   }
 }
 
-RangeReport forged(const MissionConfig& c, double ping_time_s) {
+RangeReport forged(const TrackingMissionConfig& c, double ping_time_s) {
   RangeReport r = cycle(c, 0.0).front();
   r.ping_time_s = ping_time_s;
   r.reply_time_s = ping_time_s + 4.0;
@@ -65,7 +65,7 @@ RangeReport forged(const MissionConfig& c, double ping_time_s) {
 }  // namespace
 
 TEST_F(Lead, FixesFromCompleteCycles) {
-  const MissionConfig c = config();
+  const TrackingMissionConfig c = config();
   TrackingLead lead(c, 1);
   feed(lead, c, 1.0, 201.0);
   EXPECT_EQ(lead.tracker().stats().cycles, 20);
@@ -76,7 +76,7 @@ TEST_F(Lead, FixesFromCompleteCycles) {
 }
 
 TEST_F(Lead, FarFuturePingIsRejectedCountedAndTrackingGoesOn) {
-  const MissionConfig c = config();
+  const TrackingMissionConfig c = config();
   TrackingLead lead(c, 1);
   feed(lead, c, 1.0, 101.0);
   const int fixes_before = lead.fixes();
@@ -92,7 +92,7 @@ TEST_F(Lead, FarFuturePingIsRejectedCountedAndTrackingGoesOn) {
 TEST_F(Lead, WithoutTheWindowTheSameReportFreezesTheTracker) {
   // The failure the window prevents: the tracker fuses cycles in ping order, and a cycle
   // pinged at 2e9 s never times out on the mission clock.
-  const MissionConfig c = config();
+  const TrackingMissionConfig c = config();
   TargetTracker tracker(c.tracker, 1);
   RangeReport f = forged(c, 2e9);
   f.cycle = 5;
@@ -110,7 +110,7 @@ TEST_F(Lead, WithoutTheWindowTheSameReportFreezesTheTracker) {
 }
 
 TEST_F(Lead, ForgedDeliveryStampCannotPostponeFusion) {
-  const MissionConfig c = config();
+  const TrackingMissionConfig c = config();
   TrackingLead lead(c, 1);
   lead.advanceTo(6.0);
   auto reps = cycle(c, 1.0);
@@ -121,7 +121,7 @@ TEST_F(Lead, ForgedDeliveryStampCannotPostponeFusion) {
 }
 
 TEST_F(Lead, IncompleteCycleTimesOutOnTheMissionClock) {
-  const MissionConfig c = config();
+  const TrackingMissionConfig c = config();
   TrackingLead lead(c, 1);
   for (const auto& r : cycle(c, 1.0, 1)) lead.addReport(r, 6.0);
   lead.advanceTo(1.0 + c.tracker.cycle_timeout_s - 0.5);
@@ -135,7 +135,7 @@ TEST_F(Lead, IncompleteCycleTimesOutOnTheMissionClock) {
 }
 
 TEST_F(Lead, BadReportsAreCountedNotThrown) {
-  const MissionConfig c = config();
+  const TrackingMissionConfig c = config();
   TrackingLead lead(c, 1);
   lead.advanceTo(20.0);
   RangeReport r = cycle(c, 15.0).front();
@@ -159,7 +159,7 @@ TEST_F(Lead, BadReportsAreCountedNotThrown) {
 // The tracker itself (used without the lead, e.g. by the fuzz harness) refuses a detection
 // with a negative range when it is reported, not later inside trilateration.
 TEST_F(Lead, TrackerRejectsANegativeRangeOnArrival) {
-  const MissionConfig c = config();
+  const TrackingMissionConfig c = config();
   TargetTracker tracker(c.tracker, 1);
   tracker.reset(0.0);
   RangeReport r = cycle(c, 15.0).front();
@@ -171,7 +171,7 @@ TEST_F(Lead, TrackerRejectsANegativeRangeOnArrival) {
 }
 
 TEST_F(Lead, NoCycleForTheStallTimeoutIsANamedFault) {
-  const MissionConfig c = config();
+  const TrackingMissionConfig c = config();
   LeadOptions o;
   o.stall_timeout_s = 100.0;
   TrackingLead lead(c, 1, nullptr, nullptr, o);
@@ -196,7 +196,7 @@ class FixedPolicy : public UuvMotionPolicy {
 }  // namespace
 
 TEST_F(Lead, MalformedPlansAreRefused) {
-  MissionConfig c = g_set->byId(1).forSolution(Solution::kUuv);
+  TrackingMissionConfig c = g_set->byId(1).forSolution(Solution::kUuv);
   const std::vector<double> headings(3, 0.0);
   TeamPlan two;
   two.waypoints = {{Vector2d(0, 0)}, {Vector2d(1, 1)}};

@@ -36,7 +36,7 @@ class TrackingPlannerTest : public ::testing::Test {
     return tp::TrackingPlanner(cfg_, tp::test::prismSnr(85.0), tp::test::saturatingPayout());
   }
   tp::TrackingPlannerConfig cfg_;
-  tp::PlanRequest request_;
+  tp::TeamPlanRequest request_;
 };
 }  // namespace
 
@@ -193,7 +193,7 @@ TEST_F(ReplanTest, PlannerReportsTriggersAgainstItsLastPlan) {
   tp::TrackingPlannerConfig cfg;
   tp::TrackingPlanner planner(cfg, tp::test::prismSnr(85.0), tp::test::saturatingPayout());
   EXPECT_NEAR(planner.replanTimeLimit(), 5.0 * planner.cellCrossingTime(), 1e-12);
-  tp::PlanRequest req;
+  tp::TeamPlanRequest req;
   req.time_s = 50.0;
   req.uuv_positions_m = {{0, 0}, {0, 1000}, {1000, 0}};
   req.estimate = ref_;
@@ -232,7 +232,7 @@ TEST(TrackingPlannerRealModels, BroadsideGoalsWithSonarEquationAndEq424Payout) {
   EXPECT_NEAR(payout(3.0, 0.5), 0.3428, 2e-3);
   tp::TrackingPlannerConfig cfg;
   tp::TrackingPlanner planner(cfg, snr, payout);
-  tp::PlanRequest req;
+  tp::TeamPlanRequest req;
   req.time_s = 0.0;
   req.uuv_positions_m = {{700, 700}, {700, 2700}, {2000, 2000}};
   req.estimate.position_m = Eigen::Vector2d(1000.0, 1500.0);

@@ -50,8 +50,8 @@ const std::vector<SolutionSpec>& knownSolutions() {
   return k;
 }
 
-MissionConfig configFor(const TrialSpec& t, const SolutionSpec& s) {
-  MissionConfig c = t.forSolution(s.base);
+TrackingMissionConfig configFor(const TrialSpec& t, const SolutionSpec& s) {
+  TrackingMissionConfig c = t.forSolution(s.base);
   if (s.ranges) {
     c.tracker.mode = MeasurementMode::kRangeLikelihood;
     c.tracker.use_sensor_model = true;
@@ -98,7 +98,7 @@ struct RunResult {
 RunResult runOne(const Run& run, const std::shared_ptr<const DetectionModel>& det, bool keep_samples) {
   RunResult out;
   try {
-    const MissionConfig cfg = configFor(*run.trial, *run.solution);
+    const TrackingMissionConfig cfg = configFor(*run.trial, *run.solution);
     TrackingMission mission(cfg, run.seed, makePolicy(cfg.policy, cfg), det);
     mission.run();
     const MissionSummary s = mission.summary();
@@ -293,7 +293,7 @@ int main(int argc, char** argv) {
     std::map<std::pair<int, double>, std::shared_ptr<const DetectionModel>> detection_cache;
     for (const auto* t : trials)
       for (const auto* s : sols) {
-        const MissionConfig c = configFor(*t, *s);
+        const TrackingMissionConfig c = configFor(*t, *s);
         try {
           c.validate();
           makePolicy(c.policy, c);
@@ -320,7 +320,7 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     auto worker = [&]() {
       for (std::size_t r; (r = next.fetch_add(1)) < runs.size();) {
-        const MissionConfig c = configFor(*runs[r].trial, *runs[r].solution);
+        const TrackingMissionConfig c = configFor(*runs[r].trial, *runs[r].solution);
         results[r] = runOne(runs[r], detection_cache.at({c.detection_dof, c.detection_prior}), write_runs);
         const std::size_t d = ++done;
         if (show_progress) {
@@ -461,7 +461,7 @@ int snrTable(const TrialSet& set) {
                "thesis_one_way_snr_6km_db,one_way_snr_6km_db,detection_range_broadside_m,"
                "detection_range_bow_m,comm_range_m\n";
   for (const auto& [name, t] : environments(set)) {
-    const MissionConfig& c = t->base;
+    const TrackingMissionConfig& c = t->base;
     AcousticChannel ch(c.acoustics, c.channel,
                        makeInformationOptimalDetectionModel(c.detection_dof, c.detection_prior));
     const AcousticModel& m = ch.acoustics();
@@ -481,12 +481,12 @@ int detectionTable(const TrialSet& set) {
   std::cout << "environment,range_m,snr_broadside_db,snr_bow_db,p_d_broadside,p_f_broadside,"
                "p_target_broadside,p_target_bow,comm_snr_db,comm_up\n";
   for (const auto& [name, t] : environments(set)) {
-    const MissionConfig& c = t->base;
+    const TrackingMissionConfig& c = t->base;
     AcousticChannel ch(c.acoustics, c.channel,
                        makeInformationOptimalDetectionModel(c.detection_dof, c.detection_prior));
     for (double r = 250.0; r <= 6000.0; r += 250.0) {
       const double sb = ch.acoustics().activeSnrDb(r, vehicle_sims::kPi / 2), s0 = ch.acoustics().activeSnrDb(r, 0.0);
-      const OperatingPoint op = ch.detection().operatingPoint(sb);
+      const DetectionOperatingPoint op = ch.detection().operatingPoint(sb);
       std::cout << name << "," << r << "," << fmt(sb, 2) << "," << fmt(s0, 2) << "," << fmt(op.p_d) << ","
                 << fmt(op.p_f) << "," << fmt(ch.targetDetectionProbability(r, vehicle_sims::kPi / 2)) << ","
                 << fmt(ch.targetDetectionProbability(r, 0.0)) << "," << fmt(ch.acoustics().oneWaySnrDb(r), 2) << ","

@@ -17,7 +17,7 @@
 namespace tracking_planner {
 
 /** Detector operating point. */
-struct OperatingPoint {
+struct DetectionOperatingPoint {
   double p_d = 0.0;  ///< probability of detection [0, 1]
   double p_f = 0.0;  ///< probability of false alarm [0, 1]
 };
@@ -27,7 +27,7 @@ class DetectionModel {
  public:
   virtual ~DetectionModel() = default;
   /** Operating point for a received SNR `snr_db` [dB] (converted to linear for the ROC). */
-  virtual OperatingPoint operatingPoint(double snr_db) const = 0;
+  virtual DetectionOperatingPoint operatingPoint(double snr_db) const = 0;
 };
 
 /**
@@ -40,11 +40,11 @@ class TabulatedDetectionModel : public DetectionModel {
   /** @throws std::invalid_argument if min_db >= max_db, step_db <= 0 or inner is null. */
   TabulatedDetectionModel(std::shared_ptr<const DetectionModel> inner, double min_db = -40.0, double max_db = 80.0,
                           double step_db = 0.1);
-  OperatingPoint operatingPoint(double snr_db) const override;
+  DetectionOperatingPoint operatingPoint(double snr_db) const override;
 
  private:
   double min_db_, max_db_, step_db_;
-  std::vector<OperatingPoint> table_;
+  std::vector<DetectionOperatingPoint> table_;
 };
 
 /**

@@ -16,7 +16,7 @@
 namespace tracking_planner {
 
 /** Q-learning parameters; defaults are Table 5.1 except where marked as a project choice. */
-struct QLearningConfig {
+struct MultiQLearningConfig {
   double gamma = 0.5;        ///< discount factor (Table 5.1)
   double reward_gain = 6.0;  ///< goal reward = reward_gain * payout_N(goal) (Table 5.1, Table 4.2)
   double epsilon = 0.4;      ///< exploration probability (Table 5.1)
@@ -62,7 +62,7 @@ struct UuvPath {
  */
 class MultiQLearningPlanner {
  public:
-  explicit MultiQLearningPlanner(const QLearningConfig& config);
+  explicit MultiQLearningPlanner(const MultiQLearningConfig& config);
 
   /**
    * Learns one policy per UUV and extracts its greedy path.
@@ -78,10 +78,10 @@ class MultiQLearningPlanner {
   UuvPath planOne(const std::vector<PayoutMap>& maps, const Eigen::Vector2d& uuv_position_m, const CellIndex& goal,
                   std::mt19937_64& rng) const;
 
-  const QLearningConfig& config() const { return config_; }
+  const MultiQLearningConfig& config() const { return config_; }
 
  private:
-  QLearningConfig config_;
+  MultiQLearningConfig config_;
 };
 
 /**

@@ -32,7 +32,7 @@
 
 namespace tracking_planner {
 
-struct MissionConfig;
+struct TrackingMissionConfig;
 
 /** Policy parameters: the planner's (Table 5.1 defaults) plus the adapter's own. */
 struct MultiQLearningPolicyConfig {
@@ -47,7 +47,8 @@ struct MultiQLearningPolicyConfig {
   bool use_filter_levels = true;
   /** Do not plan before the tracker has an initialised estimate (prior or fix). */
   bool require_initialized_target = true;
-  /** chi-squared degrees of freedom nu of the ROC used by the payout (Eq. 4.4; MissionConfig::detection_dof). */
+  /** chi-squared degrees of freedom nu of the ROC used by the payout (Eq. 4.4; TrackingMissionConfig::detection_dof).
+   */
   double detection_dof = 4.0;
   /**
    * Drop the interior waypoints of straight runs (removeCollinearWaypoints) before handing
@@ -70,7 +71,7 @@ struct MultiQLearningPolicyConfig {
 
 /**
  * Policy config from a mission: Table 5.1 defaults, overridden by the keys of the raw
- * `planner:` YAML section (MissionConfig::planner_yaml) and by the mission's UUV speed,
+ * `planner:` YAML section (TrackingMissionConfig::planner_yaml) and by the mission's UUV speed,
  * detection prior and detection_dof. Recognised `planner:` keys (all optional):
  *   max_lookahead (L_N), payout_map_m, cell_m, gamma, reward_gain, epsilon, alpha,
  *   velocity_change_pct, heading_change_pct (Table 5.1);
@@ -82,7 +83,7 @@ struct MultiQLearningPolicyConfig {
  * @throws std::invalid_argument naming the key for an unknown key, a malformed value, or a
  *         value failing validation.
  */
-MultiQLearningPolicyConfig multiQLearningPolicyConfigFromMission(const MissionConfig& mission);
+MultiQLearningPolicyConfig multiQLearningPolicyConfigFromMission(const TrackingMissionConfig& mission);
 
 /** Same from a raw `planner:` YAML map text (empty text = all defaults). */
 MultiQLearningPolicyConfig multiQLearningPolicyConfigFromYaml(const std::string& planner_yaml);
@@ -154,6 +155,6 @@ std::vector<Eigen::Vector2d> shortcutPath(const Eigen::Vector2d& start_m,
                                           double speed_mps, double sample_m = 10.0);
 
 /** Factory used by makePolicy("qlearning", config) (policy_factory.cpp). */
-std::shared_ptr<UuvMotionPolicy> makeMultiQLearningPolicy(const MissionConfig& config);
+std::shared_ptr<UuvMotionPolicy> makeMultiQLearningPolicy(const TrackingMissionConfig& config);
 
 }  // namespace tracking_planner

@@ -15,7 +15,7 @@
 
 #include "tracking_planner/acoustic_channel.h"
 #include "tracking_planner/particle_filter.h"
-#include "tracking_planner/world.h"
+#include "tracking_planner/trial_world.h"
 
 namespace tracking_planner {
 
@@ -66,13 +66,13 @@ class StationaryPolicy : public UuvMotionPolicy {
   std::optional<TeamPlan> plan(const PlanningContext&) override { return std::nullopt; }
 };
 
-struct MissionConfig;
+struct TrackingMissionConfig;
 /**
  * Policy by name: "stationary" always; "qlearning" when the collaborative planner is compiled in
  * (header tracking_planner/multi_qlearning_policy.h providing
- * `std::shared_ptr<UuvMotionPolicy> makeMultiQLearningPolicy(const MissionConfig&)`).
+ * `std::shared_ptr<UuvMotionPolicy> makeMultiQLearningPolicy(const TrackingMissionConfig&)`).
  * @throws std::invalid_argument for an unknown or unavailable name.
  */
-std::shared_ptr<UuvMotionPolicy> makePolicy(const std::string& name, const MissionConfig& config);
+std::shared_ptr<UuvMotionPolicy> makePolicy(const std::string& name, const TrackingMissionConfig& config);
 
 }  // namespace tracking_planner

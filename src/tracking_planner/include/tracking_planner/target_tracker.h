@@ -15,7 +15,7 @@
 #include "tracking_planner/acoustic_channel.h"
 #include "tracking_planner/particle_filter.h"
 #include "tracking_planner/trilateration.h"
-#include "tracking_planner/world.h"
+#include "tracking_planner/trial_world.h"
 
 namespace tracking_planner {
 

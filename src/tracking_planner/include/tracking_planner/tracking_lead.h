@@ -52,7 +52,7 @@ enum class SeedStream : std::uint32_t { kChannel = 1, kTracker = 2, kPolicyRng =
 std::uint64_t deriveSeed(std::uint64_t seed, SeedStream stream);
 
 /** Mission length [s]: until the target reaches end_x, capped by max_duration_s. */
-double missionDuration(const MissionConfig& config);
+double missionDuration(const TrackingMissionConfig& config);
 
 /** Liveness limits of the lead (see the file comment). */
 struct LeadOptions {
@@ -100,7 +100,8 @@ class TrackingLead {
    * @param detection SNR -> (P_D, P_F) model of the lead's sensor model; null ->
    *                  makeInformationOptimalDetectionModel(config.detection_dof, config.detection_prior)
    */
-  TrackingLead(const MissionConfig& config, std::uint64_t seed, std::shared_ptr<UuvMotionPolicy> policy = nullptr,
+  TrackingLead(const TrackingMissionConfig& config, std::uint64_t seed,
+               std::shared_ptr<UuvMotionPolicy> policy = nullptr,
                std::shared_ptr<const DetectionModel> detection = nullptr, const LeadOptions& options = {});
   TrackingLead(const TrackingLead&) = delete;
   TrackingLead& operator=(const TrackingLead&) = delete;
@@ -156,12 +157,12 @@ class TrackingLead {
   const AcousticChannel& sensorModel() const { return sensor_model_; }
   const UuvMotionPolicy& policy() const { return *policy_; }
   const LeadCounters& counters() const { return counters_; }
-  const MissionConfig& config() const { return config_; }
+  const TrackingMissionConfig& config() const { return config_; }
   const LeadOptions& options() const { return options_; }
   double duration() const { return duration_; }
 
  private:
-  MissionConfig config_;
+  TrackingMissionConfig config_;
   LeadOptions options_;
   std::shared_ptr<UuvMotionPolicy> policy_;
   AcousticChannel sensor_model_;

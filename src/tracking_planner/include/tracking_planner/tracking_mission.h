@@ -8,11 +8,11 @@
  * Usage:
  * @code
  *   TrialSet set = loadTrials(defaultConfigDir() + "/trials.yaml");
- *   MissionConfig cfg = set.byId(0).forSolution(Solution::kLbl);
+ *   TrackingMissionConfig cfg = set.byId(0).forSolution(Solution::kLbl);
  *   TrackingMission m(cfg, seed, makePolicy(cfg.policy, cfg));
  *   while (!m.done()) m.step(1.0);        // or m.run();
  *   MissionSummary s = m.summary();       // rmse_m, pcrlb_rmse_m, counters
- *   const auto& log = m.samples();        // one MissionSample per sample_period_s
+ *   const auto& log = m.samples();        // one TrackingSample per sample_period_s
  * @endcode
  * Event-driven inside step(): the vehicles advance on a fixed kVehicleStepS grid (as the
  * vehicle_sim_nodes do); pings every ping_period_s (all sensors together) from the latest
@@ -21,7 +21,7 @@
  * samples every sample_period_s. Same seed -> identical run (deriveSeed() streams: channel here,
  * tracker and policy in the lead).
  *
- * Fault trial (MissionConfig::lost_sensor / lost_at_s): from lost_at_s on the lost UUV stops
+ * Fault trial (TrackingMissionConfig::lost_sensor / lost_at_s): from lost_at_s on the lost UUV stops
  * where it is, pings no more, the policy sees only the active UUVs (its lists are mapped back
  * by index) and the tracker expects one report fewer per cycle.
  */
@@ -39,14 +39,14 @@
 #include "tracking_planner/target_tracker.h"
 #include "tracking_planner/tracking_lead.h"
 #include "tracking_planner/trial_config.h"
-#include "tracking_planner/world.h"
+#include "tracking_planner/trial_world.h"
 #include "vehicle_sims/target_vehicle.h"
 #include "vehicle_sims/uuv.h"
 
 namespace tracking_planner {
 
 /** One logged sample (each sample_period_s). */
-struct MissionSample {
+struct TrackingSample {
   double t_s = 0.0;
   Eigen::Vector2d truth = Eigen::Vector2d::Zero();     ///< target [m]
   Eigen::Vector2d estimate = Eigen::Vector2d::Zero();  ///< weighted-mean estimate [m]
@@ -83,7 +83,8 @@ class TrackingMission {
    * @param detection SNR -> (P_D, P_F) model (null -> makeInformationOptimalDetectionModel(
    *                  config.detection_dof, config.detection_prior)); share one between runs
    */
-  TrackingMission(const MissionConfig& config, std::uint64_t seed, std::shared_ptr<UuvMotionPolicy> policy = nullptr,
+  TrackingMission(const TrackingMissionConfig& config, std::uint64_t seed,
+                  std::shared_ptr<UuvMotionPolicy> policy = nullptr,
                   std::shared_ptr<const DetectionModel> detection = nullptr);
 
   /** Advance the simulation by dt_s [s] (> 0); no-op once done(). */
@@ -105,8 +106,8 @@ class TrackingMission {
   const TargetTracker& tracker() const { return lead_.tracker(); }
   const AcousticChannel& channel() const { return channel_; }
   const Pcrlb& pcrlb() const { return pcrlb_; }
-  const MissionConfig& config() const { return config_; }
-  const std::vector<MissionSample>& samples() const { return samples_; }
+  const TrackingMissionConfig& config() const { return config_; }
+  const std::vector<TrackingSample>& samples() const { return samples_; }
   /** All ping outcomes so far (for analysis / the channel node tests). */
   const std::vector<PingOutcome>& pings() const { return pings_; }
   MissionSummary summary() const;
@@ -120,7 +121,7 @@ class TrackingMission {
   void doSample();
   void applyLoss();
 
-  MissionConfig config_;
+  TrackingMissionConfig config_;
   std::uint64_t seed_;
   TrackingLead lead_;
   AcousticChannel channel_;
@@ -137,7 +138,7 @@ class TrackingMission {
   bool loss_applied_ = false;
   std::deque<RangeReport> in_flight_;  // sorted by delivered_time_s
   std::vector<PingOutcome> pings_;
-  std::vector<MissionSample> samples_;
+  std::vector<TrackingSample> samples_;
   double time_first_fix_ = -1.0;
 };
 

@@ -73,14 +73,14 @@ struct ReplanDecision {
 struct TrackingPlannerConfig {
   LookaheadConfig lookahead;
   GoalSelectionConfig goals;
-  QLearningConfig qlearning;
+  MultiQLearningConfig qlearning;
   ReplanConfig replan;
   /** Throws std::invalid_argument naming the bad field. */
   void validate() const;
 };
 
 /** Planner input. */
-struct PlanRequest {
+struct TeamPlanRequest {
   double time_s = 0.0;                           ///< current time [s]
   std::vector<Eigen::Vector2d> uuv_positions_m;  ///< current UUV positions (estimates) [m]
   TargetEstimate estimate;                       ///< current target estimate
@@ -126,7 +126,7 @@ class TrackingPlanner {
    * @param rng seeded generator for Q-learning. Throws std::invalid_argument on bad input
    * (no UUVs, non-finite values, wrong number of levels); the previous plan is then kept.
    */
-  const TrackingPlan& plan(const PlanRequest& request, std::mt19937_64& rng);
+  const TrackingPlan& plan(const TeamPlanRequest& request, std::mt19937_64& rng);
 
   /** Which replanning triggers fire now (no_plan if plan() never succeeded). */
   ReplanDecision needsReplan(double time_s, const TargetEstimate& estimate) const;

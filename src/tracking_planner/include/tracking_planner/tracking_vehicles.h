@@ -25,13 +25,13 @@ constexpr double kVehicleStepS = 0.2;
  * turn-rate limits of config/tracking/uuv_ros.yaml (0.2 m/s^2, 0.2 rad/s), dead reckoning off
  * (the thesis's tracking chapter assumes the UUVs know their positions).
  */
-vehicle_sims::UuvConfig uuvModelConfig(const MissionConfig& config);
+vehicle_sims::UuvConfig uuvModelConfig(const TrackingMissionConfig& config);
 
 /** Start pose of sensor i: its trial position at the acoustic depth, heading east. */
-vehicle_sims::Pose sensorStartPose(const MissionConfig& config, std::size_t i);
+vehicle_sims::Pose sensorStartPose(const TrackingMissionConfig& config, std::size_t i);
 
 /** Start pose of the target: the trajectory's start at the acoustic depth and heading. */
-vehicle_sims::Pose targetStartPose(const MissionConfig& config);
+vehicle_sims::Pose targetStartPose(const TrackingMissionConfig& config);
 
 /**
  * The target's legs as a waypoint list at the trial's speed: the heading-change point (if
@@ -39,13 +39,14 @@ vehicle_sims::Pose targetStartPose(const MissionConfig& config);
  * the mission's end (the waypoint model stops at its last waypoint; the target must still be
  * moving at the last sample).
  */
-std::vector<vehicle_sims::Waypoint> targetWaypoints(const MissionConfig& config);
+std::vector<vehicle_sims::Waypoint> targetWaypoints(const TrackingMissionConfig& config);
 
 /** Target model config: waypoint mode over targetWaypoints(), instantaneous turns. */
-vehicle_sims::TargetConfig targetModelConfig(const MissionConfig& config);
+vehicle_sims::TargetConfig targetModelConfig(const TrackingMissionConfig& config);
 
 /** A team plan's list for one UUV as vehicle waypoints (acoustic depth, trial speed). */
-std::vector<vehicle_sims::Waypoint> uuvWaypoints(const MissionConfig& config, const std::vector<Eigen::Vector2d>& list);
+std::vector<vehicle_sims::Waypoint> uuvWaypoints(const TrackingMissionConfig& config,
+                                                 const std::vector<Eigen::Vector2d>& list);
 
 /**
  * The channel's view of the target from its latest state report (position p [m], velocity v

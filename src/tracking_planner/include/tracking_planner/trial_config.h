@@ -20,7 +20,7 @@
 #include "tracking_planner/acoustics.h"
 #include "tracking_planner/pcrlb.h"
 #include "tracking_planner/target_tracker.h"
-#include "tracking_planner/world.h"
+#include "tracking_planner/trial_world.h"
 
 namespace tracking_planner {
 
@@ -31,7 +31,7 @@ Solution solutionFromString(const std::string& s);  ///< "lbl" | "uuv"
 std::string toString(Solution s);
 
 /** Everything TrackingMission needs for one run (a trial resolved for one solution). */
-struct MissionConfig {
+struct TrackingMissionConfig {
   int trial_id = -1;
   std::string description;
   Solution solution = Solution::kLbl;
@@ -75,10 +75,10 @@ struct TrialSpec {
   std::string trajectory_name, configuration_name, environment_name;
   double target_speed_kn = 0.0, uuv_speed_kn = 0.0;
   ThesisReference thesis;
-  MissionConfig base;  ///< fully resolved, solution not yet applied
+  TrackingMissionConfig base;  ///< fully resolved, solution not yet applied
   /** Mission config for one solution: LBL -> stationary beacons; UUV -> policy (stationary
    *  if uuv_speed_kn == 0, e.g. trials 0 and 19). */
-  MissionConfig forSolution(Solution s) const;
+  TrackingMissionConfig forSolution(Solution s) const;
 };
 
 /**
@@ -114,7 +114,7 @@ struct TrialSet {
  * value that is unset (NaN) reads `none`; real numbers keep a decimal point. This is the
  * effective configuration a node publishes on the parameter server.
  */
-std::string dumpMissionConfig(const MissionConfig& c);
+std::string dumpMissionConfig(const TrackingMissionConfig& c);
 
 /**
  * Load a trials file; its `world:` entry (path relative to the trials file) gives the world.

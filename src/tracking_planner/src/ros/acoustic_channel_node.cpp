@@ -31,7 +31,7 @@ ChannelNodeConfig loadChannelNodeConfig(const ros::NodeHandle& pnh) {
     std::string trials_file = defaultConfigDir() + "/trials.yaml", solution = "uuv";
     param(pnh, "trials_file", trials_file);
     param(pnh, "solution", solution);
-    const MissionConfig m = loadTrials(trials_file).byId(trial).forSolution(solutionFromString(solution));
+    const TrackingMissionConfig m = loadTrials(trials_file).byId(trial).forSolution(solutionFromString(solution));
     c.acoustics = m.acoustics;
     c.channel = m.channel;
     c.ping_period_s = m.ping_period_s;

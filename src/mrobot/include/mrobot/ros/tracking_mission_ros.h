@@ -98,7 +98,7 @@ class TrackingMissionRos : public MissionRos {
 
   ros::NodeHandle nh_, pnh_;
   std::string fault_;
-  tracking_planner::MissionConfig config_;
+  tracking_planner::TrackingMissionConfig config_;
   tracking_planner::LeadOptions lead_options_;
   std::uint64_t seed_ = 1;
   std::unique_ptr<tracking_planner::TrackingLead> lead_;

@@ -1,6 +1,6 @@
 #pragma once
 /**
- * @file world.h
+ * @file trial_world.h
  * @brief Planar world of the tracking trials: the basin boundary polygon and the scripted
  *        target trajectories of Table 5.3 (constant speed, one heading change at x = x_c).
  */

@@ -1,4 +1,4 @@
-#include "tracking_planner/world.h"
+#include "tracking_planner/trial_world.h"
 
 #include <cmath>
 #include <stdexcept>
