@@ -70,7 +70,7 @@ SearchMissionRos::SearchMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
   pnh_.param("hold_client", hold_client_, hold_client_);
   if (lockstep_) {
     if (hold_client_.empty()) hold_client_ = "mrobot";
-    hold_pub_ = nh_.advertise<mrobot_msgs::ClockHold>("sim_clock/hold", 10, true);
+    hold_.advertise(nh_, hold_client_);
     // Polls on wall time: the clock waits for this node, so a sim-time timer could not wake it.
     lockstep_timer_ = nh_.createWallTimer(ros::WallDuration(0.001), &SearchMissionRos::onLockstep, this);
   } else {
@@ -129,17 +129,7 @@ void SearchMissionRos::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
 
 void SearchMissionRos::onTimer(const ros::TimerEvent&) { tick(); }
 
-void SearchMissionRos::publishHold(const ros::Time& until) {
-  // Repeated about once a wall second while unchanged: the clock takes silence for death.
-  const ros::WallTime wall = ros::WallTime::now();
-  if (until == last_hold_ && (wall - last_hold_wall_).toSec() < 1.0) return;
-  last_hold_ = until;
-  last_hold_wall_ = wall;
-  mrobot_msgs::ClockHold h;
-  h.client = hold_client_;
-  h.until = until;
-  hold_pub_.publish(h);
-}
+void SearchMissionRos::publishHold(const ros::Time& until) { hold_.hold(until); }
 
 void SearchMissionRos::onLockstep(const ros::WallTimerEvent&) {
   const ros::Time now = ros::Time::now();

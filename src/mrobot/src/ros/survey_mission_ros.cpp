@@ -390,7 +390,7 @@ void SurveyMissionRos::setupLockstep() {
     mission_.reset();
     fault_ = pnh_.resolveName("vehicle_step_s") + " must be > 0";
   }
-  hold_pub_ = nh_.advertise<mrobot_msgs::ClockHold>("sim_clock/hold", 10, true);
+  hold_.advertise(nh_, hold_client_);
   hold_sub_ = nh_.subscribe<mrobot_msgs::ClockHold>(
       "sim_clock/hold", 100,
       [this](const mrobot_msgs::ClockHold::ConstPtr& m) {
@@ -418,7 +418,7 @@ void SurveyMissionRos::releaseClockOnFault() {
   if (!lockstep) return;
   // A rejected configuration never stalls the simulation: a latched release for the clock.
   pnh_.param("hold_client", hold_client_, hold_client_);
-  hold_pub_ = nh_.advertise<mrobot_msgs::ClockHold>("sim_clock/hold", 10, true);
+  hold_.advertise(nh_, hold_client_);
   publishHold(ros::TIME_MAX);
 }
 
@@ -435,17 +435,7 @@ void SurveyMissionRos::onStepReport(const std::string& v, const mrobot_msgs::Ste
   lockstepTick();  // the event waiting for this report runs at once
 }
 
-void SurveyMissionRos::publishHold(const ros::Time& until) {
-  // Repeated about once a wall second while unchanged: the clock takes silence for death.
-  const ros::WallTime wall = ros::WallTime::now();
-  if (until == last_hold_ && (wall - last_hold_wall_).toSec() < 1.0) return;
-  last_hold_ = until;
-  last_hold_wall_ = wall;
-  mrobot_msgs::ClockHold h;
-  h.client = hold_client_;
-  h.until = until;
-  hold_pub_.publish(h);
-}
+void SurveyMissionRos::publishHold(const ros::Time& until) { hold_.hold(until); }
 
 bool SurveyMissionRos::lockstepConnected() {
   if (image_sub_.getNumPublishers() == 0 || range_sub_.getNumPublishers() == 0 || camera_until_.isZero()) return false;

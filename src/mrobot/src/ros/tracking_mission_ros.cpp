@@ -64,7 +64,7 @@ TrackingMissionRos::TrackingMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh) 
   pnh_.param("hold_client", hold_client_, hold_client_);
   pnh_.param("channel_client", channel_client_, channel_client_);
   if (lockstep_) {
-    hold_pub_ = nh_.advertise<mrobot_msgs::ClockHold>("sim_clock/hold", 10, true);
+    hold_.advertise(nh_, hold_client_);
     hold_sub_ = nh_.subscribe("sim_clock/hold", 100, &TrackingMissionRos::onHold, this);
   }
   try {
@@ -237,15 +237,8 @@ void TrackingMissionRos::onHold(const mrobot_msgs::ClockHold::ConstPtr& m) {
 }
 
 void TrackingMissionRos::publishHold(const ros::Time& until) {
-  // Repeated about once a wall second while unchanged: the clock takes silence for death.
-  const ros::WallTime wall = ros::WallTime::now();
-  if (!lockstep_ || (until == last_hold_ && (wall - last_hold_wall_).toSec() < 1.0)) return;
-  last_hold_ = until;
-  last_hold_wall_ = wall;
-  mrobot_msgs::ClockHold h;
-  h.client = hold_client_;
-  h.until = until;
-  hold_pub_.publish(h);
+  if (!lockstep_) return;
+  hold_.hold(until);
 }
 
 bool TrackingMissionRos::inputsReady(const ros::Time& t) {
@@ -302,7 +295,7 @@ void TrackingMissionRos::tick() {
       return;
     }
     // waiting for a start or paused: under lockstep the clock stays where it is held
-    publishHold(last_hold_.isZero() ? ros::Time(0, 1) : last_hold_);
+    publishHold(hold_.last().isZero() ? ros::Time(0, 1) : hold_.last());
     if (now - last_status_ >= ros::Duration(1.0) || now < last_status_) {
       last_status_ = now;
       publishStatus(now, state_, "");

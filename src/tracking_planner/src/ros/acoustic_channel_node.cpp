@@ -130,7 +130,7 @@ AcousticChannelNode::AcousticChannelNode(ros::NodeHandle nh, ros::NodeHandle pnh
   }
   subs_.push_back(nh.subscribe("target/ground_truth/odom", 10, &AcousticChannelNode::onTargetOdom, this));
   if (config_.lockstep) {
-    hold_pub_ = nh.advertise<mrobot_msgs::ClockHold>("sim_clock/hold", 10, true);
+    hold_.advertise(nh, config_.hold_client);
     scenario_sub_ = nh.subscribe("tracking/scenario_start", 1, &AcousticChannelNode::onScenario, this);
     lockstep_timer_ = nh.createWallTimer(ros::WallDuration(0.001), &AcousticChannelNode::onLockstep, this);
   } else {
@@ -194,18 +194,7 @@ void AcousticChannelNode::onScenario(const std_msgs::Time::ConstPtr& m) {
   next_ping_ = t0_ + config_.first_ping_s;
 }
 
-void AcousticChannelNode::publishHold(const ros::Time& until) {
-  // Repeated about once a wall second while unchanged: the clock takes silence for death.
-  const ros::WallTime wall = ros::WallTime::now();
-  if (until == last_hold_ && (wall - last_hold_wall_).toSec() < 1.0) return;
-  last_hold_ = until;
-  last_hold_wall_ = wall;
-  mrobot_msgs::ClockHold h;
-  h.client = config_.hold_client;
-  h.until = until;
-  h.published = published_;
-  hold_pub_.publish(h);
-}
+void AcousticChannelNode::publishHold(const ros::Time& until) { hold_.hold(until, published_); }
 
 bool AcousticChannelNode::statesAt(const ros::Time& t) const {
   const std::int64_t step_ns = static_cast<std::int64_t>(std::llround(kVehicleStepS * 1e9));

@@ -1,5 +1,6 @@
 #pragma once
 // ROS glue of the simulated acoustic channel (private header of acoustic_channel_node).
+#include "vehicle_sims/ros/clock_hold.h"
 #include <mrobot_msgs/ClockHold.h>
 #include <mrobot_msgs/RangeMeasurement.h>
 #include <nav_msgs/Odometry.h>
@@ -79,13 +80,11 @@ class AcousticChannelNode {
   std::vector<ros::Subscriber> subs_;
   ros::Timer ping_timer_, deliver_timer_;
   ros::WallTimer lockstep_timer_;
-  ros::Publisher hold_pub_;
+  vehicle_sims::ClockHoldPublisher hold_;  // this client's hold on the sim clock
   ros::Subscriber scenario_sub_;
   double t0_ = -1.0;        ///< [s] scenario start (lockstep)
   double next_ping_ = 0.0;  ///< [s] absolute time of the next ping (lockstep)
   std::uint32_t published_ = 0;
-  ros::Time last_hold_;
-  ros::WallTime last_hold_wall_;
   std::vector<Pose2> sources_;
   Pose2 target_;
   std::multimap<double, mrobot_msgs::RangeMeasurement> pending_;  // by delivery time

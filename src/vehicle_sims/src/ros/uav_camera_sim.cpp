@@ -51,7 +51,7 @@ UavCameraSim::UavCameraSim(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   if (lockstep_) {
     period_ns_ = std::llround(1e9 / rate_hz);
     next_frame_.fromNSec(static_cast<std::uint64_t>(period_ns_));
-    hold_pub_ = nh_.advertise<mrobot_msgs::ClockHold>("sim_clock/hold", 10, true);
+    hold_.advertise(nh_, hold_client_);
     // Polls on wall time: the clock waits for this node, so a sim-time timer would never fire.
     wall_timer_ = nh_.createWallTimer(ros::WallDuration(0.001), [this](const ros::WallTimerEvent&) { lockstepPoll(); });
   } else {
@@ -68,18 +68,7 @@ void UavCameraSim::onTimer(const ros::TimerEvent&) {
   renderAndPublish();
 }
 
-void UavCameraSim::publishHold(const ros::Time& until) {
-  // Repeated about once a wall second while unchanged: the clock takes silence for death.
-  const ros::WallTime wall = ros::WallTime::now();
-  if (until == last_hold_ && (wall - last_hold_wall_).toSec() < 1.0) return;
-  last_hold_ = until;
-  last_hold_wall_ = wall;
-  mrobot_msgs::ClockHold h;
-  h.client = hold_client_;
-  h.until = until;
-  h.published = published_;
-  hold_pub_.publish(h);
-}
+void UavCameraSim::publishHold(const ros::Time& until) { hold_.hold(until, published_); }
 
 void UavCameraSim::lockstepPoll() {
   const ros::Time now = ros::Time::now();

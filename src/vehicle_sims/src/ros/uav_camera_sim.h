@@ -12,6 +12,7 @@
  * it takes, and the ClockHold's `published` counts the images so a consumer can wait for them.
  * Every due frame is rendered (also without subscribers): the noise stream stays the same.
  */
+#include "vehicle_sims/ros/clock_hold.h"
 #include <optional>
 #include <random>
 
@@ -57,10 +58,8 @@ class UavCameraSim {
   std::int64_t period_ns_ = 0;
   ros::Time next_frame_;
   std::uint32_t published_ = 0;
-  ros::Publisher hold_pub_;
+  vehicle_sims::ClockHoldPublisher hold_;  // this client's hold on the sim clock
   ros::WallTimer wall_timer_;
-  ros::Time last_hold_;
-  ros::WallTime last_hold_wall_;
 };
 
 }  // namespace vehicle_sims

@@ -14,6 +14,7 @@
  * that takes wall time to compute (a replan, the first plan) is sent at the same sim time at
  * any clock rate, and no sim time passes while it is computed: the rate is a ceiling.
  */
+#include "vehicle_sims/ros/clock_hold.h"
 #include <deque>
 #include <memory>
 #include <mutex>
@@ -62,12 +63,10 @@ class SearchMissionRos : public MissionRos {
   // lockstep
   bool lockstep_ = false;
   std::string hold_client_ = "mrobot";
-  ros::Publisher hold_pub_;
+  vehicle_sims::ClockHoldPublisher hold_;  // this client's hold on the sim clock
   ros::WallTimer lockstep_timer_;
   ros::Duration period_;
   ros::Time next_tick_;  // sim time of the next tick (zero: not started)
-  ros::Time last_hold_;
-  ros::WallTime last_hold_wall_;
 
   std::mutex mutex_;  // guards the fields below (callbacks store, the timer consumes)
   struct PendingDetection {

@@ -20,6 +20,7 @@
  * commands go out by service (waypoints, USV heading, ping) before it moves on; a range
  * delivery also holds it. The result is then the same at any clock rate.
  */
+#include "vehicle_sims/ros/clock_hold.h"
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -135,11 +136,9 @@ class SurveyMissionRos : public MissionRos {
   ros::Time next_event_;
   std::map<std::string, LockstepIo> lock_;
   ros::Subscriber hold_sub_;
-  ros::Publisher hold_pub_;
+  vehicle_sims::ClockHoldPublisher hold_;  // this client's hold on the sim clock
   ros::ServiceClient ping_srv_;
   ros::WallTimer wall_timer_;
-  ros::Time last_hold_;
-  ros::WallTime last_hold_wall_;
   ros::Time camera_until_;  ///< the camera has published every frame due before this
   std::uint32_t camera_published_ = 0, images_received_ = 0;
   std::deque<ros::Time> deliveries_;  ///< delivery times of the ranges still in flight

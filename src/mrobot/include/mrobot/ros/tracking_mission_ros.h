@@ -25,6 +25,7 @@
  * target/ground_truth/odom (evaluation only); out ~status, tracking/{estimate, estimate_pose,
  * particles, payout, markers, estimate_path}, <v>/waypoints or the <v>/set_waypoints service.
  */
+#include "vehicle_sims/ros/clock_hold.h"
 #include <deque>
 #include <memory>
 #include <mutex>
@@ -116,13 +117,12 @@ class TrackingMissionRos : public MissionRos {
   std::string frame_ = "map";  ///< the world's frame (its datum's), of every pose in and out
 
   ros::Subscriber range_sub_, truth_sub_, scenario_sub_, hold_sub_;
-  ros::Publisher estimate_pub_, particles_pub_, payout_pub_, markers_pub_, status_pub_, path_pub_, hold_pub_,
-      estimate_pose_pub_;
+  ros::Publisher estimate_pub_, particles_pub_, payout_pub_, markers_pub_, status_pub_, path_pub_, estimate_pose_pub_;
   MapFrameOdometry map_odom_;
   ros::Timer timer_;
   ros::WallTimer wall_timer_;
-  ros::Time last_hold_, last_status_;
-  ros::WallTime last_hold_wall_;
+  ros::Time last_status_;
+  vehicle_sims::ClockHoldPublisher hold_;  // this client's hold on the sim clock
 
   std::mutex mutex_;  // guards the fields below (callbacks store, the timer consumes)
   std::deque<mrobot_msgs::RangeMeasurement> pending_;
