@@ -30,6 +30,7 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/image_encodings.h>
 
+#include "../src/ros/grid_params.h"
 #include "search_planner/camera_apriltag_detector.h"
 #include "search_planner/camera_look_trigger.h"
 #include "search_planner/camera_sensor.h"
@@ -69,21 +70,7 @@ class AprilTagDetectorNode {
       throw std::invalid_argument("max_pose_wait_s must be >= 0, max_pose_gap_s > 0 and queue_size >= 1");
     queue_size_ = static_cast<std::size_t>(queue);
 
-    sp::GridConfig g;
-    pnh.param("nx", g.nx, g.nx);
-    pnh.param("ny", g.ny, g.ny);
-    pnh.param("cell_size_m", g.cell_size_m, g.cell_size_m);
-    pnh.param("origin_x_m", g.origin_x_m, g.origin_x_m);
-    pnh.param("origin_y_m", g.origin_y_m, g.origin_y_m);
-    std::vector<double> snr;
-    if (pnh.getParam("snr", snr)) {
-      if (snr.size() == 1) snr.assign(static_cast<std::size_t>(std::max(0, g.nx * g.ny)), snr[0]);
-    } else {
-      std::string env;
-      pnh.param<std::string>("snr_env", env, "snr3");
-      snr = sp::makeSnrMap(env, g);
-    }
-    grid_ = std::make_unique<sp::SearchGrid>(g, snr);
+    grid_ = sp::loadSearchGrid(pnh);  // throws naming the bad field
 
     sp::AprilTagDetectorConfig dc;
     pnh.param("family", dc.family, dc.family);

@@ -5,6 +5,8 @@
 #include <cv_bridge/cv_bridge.h>
 #include <sensor_msgs/image_encodings.h>
 
+#include "grid_params.h"
+
 #include "vehicle_sims/angles.h"
 
 namespace sp = search_planner;
@@ -15,21 +17,7 @@ namespace search_planner {
 CameraSeabedSim::CameraSeabedSim(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh) {
   pnh.param<std::string>("vehicle", vehicle_, "uuv1");
 
-  sp::GridConfig g;
-  pnh.param("nx", g.nx, g.nx);
-  pnh.param("ny", g.ny, g.ny);
-  pnh.param("cell_size_m", g.cell_size_m, g.cell_size_m);
-  pnh.param("origin_x_m", g.origin_x_m, g.origin_x_m);
-  pnh.param("origin_y_m", g.origin_y_m, g.origin_y_m);
-  std::vector<double> snr;
-  if (pnh.getParam("snr", snr)) {
-    if (snr.size() == 1) snr.assign(static_cast<std::size_t>(std::max(0, g.nx * g.ny)), snr[0]);
-  } else {
-    std::string env;
-    pnh.param<std::string>("snr_env", env, "snr3");
-    snr = sp::makeSnrMap(env, g);
-  }
-  grid_ = std::make_unique<sp::SearchGrid>(g, snr);  // throws naming the bad field
+  grid_ = sp::loadSearchGrid(pnh);  // throws naming the bad field
 
   int seed = 1;
   pnh.param("seed", seed, 1);
@@ -62,6 +50,7 @@ CameraSeabedSim::CameraSeabedSim(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh
   sensor_ = std::make_unique<sp::CameraSensor>(*grid_, occupied_, seed_, c, sp::AprilTagDetectorConfig(),
                                                sp::defaultCameraOperatingPoint());
 
+  const sp::GridConfig& g = grid_->config();
   std::string occ;
   for (int i = 0; i < grid_->cellCount(); ++i)
     if (occupied_[static_cast<std::size_t>(i)] != 0) occ += std::to_string(i) + " ";
