@@ -200,8 +200,8 @@ std::vector<mrobot::BatchResult> runJobs(const StudyArgs& a, const std::vector<J
   for (auto& t : pool) t.join();
   for (std::size_t i = 0; i < jobs.size(); ++i)
     if (!errors[i].empty())
-      throw std::runtime_error(jobs[i].scenario + "/" + jobs[i].mode + " seed " + std::to_string(jobs[i].seed) +
-                               ": " + errors[i]);
+      throw std::runtime_error(jobs[i].scenario + "/" + jobs[i].mode + " seed " + std::to_string(jobs[i].seed) + ": " +
+                               errors[i]);
   return results;
 }
 

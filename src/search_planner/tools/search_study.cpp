@@ -115,9 +115,11 @@ po::options_description studyOptions() {
       "compare/sensitivity/paths: this environment only (snr3, snr1, gradient, "
       "zoned, random[:SEED], stripes, checker, *.yaml, *.csv)");
   add("planner", po::value<std::string>(), "compare: this planner only");
-  add("reward-gain", po::value<std::string>(), "Q-learning reward gain > 0 (compare default 6; sensitivity: only this)");
+  add("reward-gain", po::value<std::string>(),
+      "Q-learning reward gain > 0 (compare default 6; sensitivity: only this)");
   add("gamma", po::value<std::string>(), "Q-learning gamma in [0, 1) (compare default 0.5; sensitivity: only this)");
-  add("turn-costs", po::value<std::string>()->default_value("0,5,10,15,20,30"), "sweep: turn costs [m/rad], comma list");
+  add("turn-costs", po::value<std::string>()->default_value("0,5,10,15,20,30"),
+      "sweep: turn costs [m/rad], comma list");
   add("neighbours", po::value<std::string>()->default_value("4,8"), "sweep: action sets, comma list of 4/8");
   add("maps", po::value<std::string>()->default_value("snr3,snr1,gradient,zoned,random,stripes,checker"),
       "sweep: maps, comma list; 'random' = a new random:SEED map per seed");
@@ -184,8 +186,7 @@ StudyArgs readArgs(const po::variables_map& vm) {
   if (a.has_gain) a.gain = vcli::parseReal("reward-gain", vm["reward-gain"].as<std::string>());
   if (a.has_gamma) a.gamma = vcli::parseReal("gamma", vm["gamma"].as<std::string>());
   a.plots = vm.count("no-plots") == 0;
-  if (a.study != "compare" && a.study != "sensitivity" && a.study != "paths" && a.study != "sweep" &&
-      a.study != "all")
+  if (a.study != "compare" && a.study != "sensitivity" && a.study != "paths" && a.study != "sweep" && a.study != "all")
     vcli::bad("study", a.study, "expected compare, sensitivity, paths, sweep or all");
   if (!a.planner.empty()) checkPlanner("--planner", a.planner);
   // the defaults pass these checks: a failing one names a value the user gave
@@ -238,8 +239,8 @@ class JobList {
     }
   }
   void addCompare() {
-    const std::vector<std::string> envs =
-        a_.env.empty() ? std::vector<std::string>{"snr3", "gradient", "snr1", "zoned"} : std::vector<std::string>{a_.env};
+    const std::vector<std::string> envs = a_.env.empty() ? std::vector<std::string>{"snr3", "gradient", "snr1", "zoned"}
+                                                         : std::vector<std::string>{a_.env};
     const std::vector<std::string> ps = a_.planner.empty() ? a_.planners : std::vector<std::string>{a_.planner};
     for (const auto& e : envs)
       for (const auto& p : ps) addSeeds({"compare", e, p, a_.gain, a_.gamma, 0});
@@ -264,8 +265,9 @@ class JobList {
         for (double tc : a_.turn_costs)
           for (int s = 0; s < a_.seeds; ++s)
             for (const auto& p : a_.planners) {
-              StudyJob j{"sweep", m == "random" ? "random:" + std::to_string(1000 + s) : m, p, a_.gain, a_.gamma,
-                         static_cast<std::uint64_t>(s)};
+              StudyJob j{"sweep",  m == "random" ? "random:" + std::to_string(1000 + s) : m,
+                         p,        a_.gain,
+                         a_.gamma, static_cast<std::uint64_t>(s)};
               j.turn_cost_m_per_rad = tc;
               j.neighbours = nb;
               push(j);
@@ -297,10 +299,10 @@ void writeRunCsvs(const StudyArgs& a, const std::vector<std::size_t>& ids, const
               << ',' << finite(m.info_bits, "info_bits") << ',' << finite(m.expected_bits, "expected_bits") << ','
               << m.cell_visits << ',' << finite(m.energy, "energy") << ',' << finite(m.energy_budget, "energy_budget")
               << ',' << finite(m.distance_m, "distance_m") << ',' << finite(m.time_s, "time_s") << ','
-              << finite(m.time_s / r.boustrophedon_time_s, "time_norm") << ','
-              << finite(m.correct_rate, "correct_rate") << ',' << m.hits << ',' << m.false_alarms << ',' << m.misses
-              << ',' << m.targets << ',' << m.goals << ',' << m.episodes << ',' << m.unconverged_goals << ','
-              << m.looping_policies << ',' << m.q_plans_flown << '\n';
+              << finite(m.time_s / r.boustrophedon_time_s, "time_norm") << ',' << finite(m.correct_rate, "correct_rate")
+              << ',' << m.hits << ',' << m.false_alarms << ',' << m.misses << ',' << m.targets << ',' << m.goals << ','
+              << m.episodes << ',' << m.unconverged_goals << ',' << m.looping_policies << ',' << m.q_plans_flown
+              << '\n';
     if (j.study != "compare") continue;
     const auto curve = infoAtNormalisedTimes(r, points, t_max);
     for (int p = 0; p < points; ++p)
