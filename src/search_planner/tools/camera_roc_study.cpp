@@ -7,6 +7,7 @@
  * runs the detector, and prints SNR, P_D, P_F (+ Wilson 95 % intervals) and the ROC model's P_D
  * at the measured P_F and at the P_F upper bound. --out DIR also writes DIR/camera_roc_study.csv.
  */
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -24,6 +26,7 @@
 #include "search_planner/camera_apriltag_detector.h"
 #include "search_planner/camera_seabed_renderer.h"
 #include "search_planner/roc.h"
+#include "vehicle_sims/atomic_file.h"
 #include "vehicle_sims/cli.h"
 
 #include <boost/program_options.hpp>
@@ -136,6 +139,95 @@ std::mt19937_64 lookRng(std::uint64_t seed, double snr, int with_tag, int look) 
                     static_cast<std::uint32_t>(look)};
   return std::mt19937_64(seq);
 }
+/** One SNR's measured rates (Wilson 95 % intervals) beside the ROC model's. */
+struct SnrRow {
+  double snr = 0.0, p_d = 0.0, d_lo = 0.0, d_hi = 0.0, p_f = 0.0, f_lo = 0.0, f_hi = 0.0, id_rate = 0.0;
+  double roc = 0.0, roc_hi = 0.0;  ///< model P_D at the measured P_F and at its upper bound
+  sp::SnrDegradation deg;
+};
+
+/** Renders and detects N looks with a tag and N without at `snr` (the si-th SNR). */
+SnrRow measureSnr(const Options& o, const sp::SeabedRenderer& renderer, const sp::AprilTagDetector& detector,
+                  std::size_t si, double snr) {
+  int hits = 0, correct_id = 0, false_alarms = 0;
+  const auto dump = [&](int i, const char* what, const cv::Mat& img) {
+    if (i == 0 && !o.dump_dir.empty())
+      cv::imwrite(o.dump_dir + "/look_snr" + std::to_string(si) + "_" + what + ".png", img);
+  };
+  for (int i = 0; i < o.n; ++i) {
+    sp::LookSpec spec;
+    spec.snr = snr;
+    spec.tag_present = true;
+    spec.tag_id = i % renderer.tagCount();
+    auto rng = lookRng(o.seed, snr, 1, i);
+    const cv::Mat img = renderer.render(spec, rng);
+    const auto dets = detector.detect(img);
+    dump(i, "tag", img);
+    if (!dets.empty()) {
+      ++hits;
+      if (std::any_of(dets.begin(), dets.end(), [&](const auto& d) { return d.id == spec.tag_id; })) ++correct_id;
+    }
+    spec.tag_present = false;
+    auto rng0 = lookRng(o.seed, snr, 0, i);
+    const cv::Mat img0 = renderer.render(spec, rng0);
+    dump(i, "empty", img0);
+    if (detector.decide(img0)) ++false_alarms;
+  }
+  SnrRow r;
+  r.snr = snr;
+  wilson(hits, o.n, &r.d_lo, &r.d_hi);
+  wilson(false_alarms, o.n, &r.f_lo, &r.f_hi);
+  r.p_d = static_cast<double>(hits) / o.n;
+  r.p_f = static_cast<double>(false_alarms) / o.n;
+  r.id_rate = hits > 0 ? static_cast<double>(correct_id) / hits : 0.0;
+  r.roc = rocPd(r.p_f, snr, o.nu);
+  r.roc_hi = rocPd(r.f_hi, snr, o.nu);
+  r.deg = sp::degradationForSnr(snr, o.camera);
+  return r;
+}
+
+void printHeader(const Options& o) {
+  std::printf(
+      "# camera_roc_study: N = %d looks per class per SNR, seed %llu, nu = %.0f, image %dx%d,\n"
+      "# altitude %.2f m, footprint %.2f m, %.4f m/px, tag %.2f m (%.1f px), family %s, max_hamming %d\n",
+      o.n, static_cast<unsigned long long>(o.seed), o.nu, o.camera.width_px, o.camera.height_px, o.camera.altitude_m,
+      o.camera.footprintWidthM(), o.camera.metresPerPixel(), o.camera.tag_size_m,
+      o.camera.tag_size_m / o.camera.metresPerPixel(), o.detector.family.c_str(), o.detector.max_hamming);
+  std::printf("%5s %6s %6s %6s %6s %6s %6s %6s %9s %9s %6s %6s\n", "SNR", "P_D", "PD_lo", "PD_hi", "P_F", "PF_lo",
+              "PF_hi", "id_ok", "ROC_PD@PF", "ROC_PD@hi", "sigma", "contr");
+}
+
+/** Measures every SNR, printing each row as it is done; --out's CSV appears only when all are. */
+void runStudy(const Options& o, const std::vector<double>& snrs, const sp::SeabedRenderer& renderer,
+              const sp::AprilTagDetector& detector) {
+  printHeader(o);
+  std::optional<vehicle_sims::AtomicFile> csv;
+  if (!o.out_dir.empty()) {
+    try {
+      csv.emplace(o.out_dir + "/camera_roc_study.csv");
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(std::string("--out: ") + e.what());
+    }
+    csv->os() << "snr,n,p_d,p_d_lo,p_d_hi,p_f,p_f_lo,p_f_hi,correct_id_rate,roc_p_d_at_p_f,roc_p_d_at_p_f_hi,"
+                 "noise_sigma,contrast,blur_sigma_px\n";
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::size_t si = 0; si < snrs.size(); ++si) {
+    const SnrRow r = measureSnr(o, renderer, detector, si, snrs[si]);
+    std::printf("%5.2f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %9.4f %9.4f %6.1f %6.3f\n", r.snr, r.p_d, r.d_lo,
+                r.d_hi, r.p_f, r.f_lo, r.f_hi, r.id_rate, r.roc, r.roc_hi, r.deg.noise_sigma, r.deg.contrast);
+    std::fflush(stdout);
+    if (csv)
+      csv->os() << r.snr << ',' << o.n << ',' << r.p_d << ',' << r.d_lo << ',' << r.d_hi << ',' << r.p_f << ','
+                << r.f_lo << ',' << r.f_hi << ',' << r.id_rate << ',' << r.roc << ',' << r.roc_hi << ','
+                << r.deg.noise_sigma << ',' << r.deg.contrast << ',' << r.deg.blur_sigma_px << '\n';
+  }
+  if (csv) csv->commit();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("# %zu looks rendered + detected in %.1f s (%.2f ms per look)\n", snrs.size() * 2 * o.n, secs,
+              1000.0 * secs / (snrs.size() * 2.0 * o.n));
+  if (!o.out_dir.empty()) std::printf("# wrote %s/camera_roc_study.csv\n", o.out_dir.c_str());
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -146,7 +238,7 @@ int main(int argc, char** argv) {
       std::cout << desc << '\n';
       return 0;
     }
-    const sp::SeabedRenderer renderer(o.camera);
+    const sp::SeabedRenderer renderer(o.camera);  // both check their configs here
     const sp::AprilTagDetector detector(o.detector);
     std::vector<double> snrs;
     for (int k = 0;; ++k) {
@@ -155,74 +247,7 @@ int main(int argc, char** argv) {
       snrs.push_back(s);
     }
     if (o.check_args) return 0;
-
-    std::printf(
-        "# camera_roc_study: N = %d looks per class per SNR, seed %llu, nu = %.0f, image %dx%d,\n"
-        "# altitude %.2f m, footprint %.2f m, %.4f m/px, tag %.2f m (%.1f px), family %s, max_hamming %d\n",
-        o.n, static_cast<unsigned long long>(o.seed), o.nu, o.camera.width_px, o.camera.height_px, o.camera.altitude_m,
-        o.camera.footprintWidthM(), o.camera.metresPerPixel(), o.camera.tag_size_m,
-        o.camera.tag_size_m / o.camera.metresPerPixel(), o.detector.family.c_str(), o.detector.max_hamming);
-    std::printf("%5s %6s %6s %6s %6s %6s %6s %6s %9s %9s %6s %6s\n", "SNR", "P_D", "PD_lo", "PD_hi", "P_F", "PF_lo",
-                "PF_hi", "id_ok", "ROC_PD@PF", "ROC_PD@hi", "sigma", "contr");
-    std::ofstream csv;
-    if (!o.out_dir.empty()) {
-      const std::string path = o.out_dir + "/camera_roc_study.csv";
-      csv.open(path);
-      if (!csv) throw std::invalid_argument("--out: cannot write " + path);
-      csv << "snr,n,p_d,p_d_lo,p_d_hi,p_f,p_f_lo,p_f_hi,correct_id_rate,roc_p_d_at_p_f,roc_p_d_at_p_f_hi,"
-             "noise_sigma,contrast,blur_sigma_px\n";
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    for (std::size_t si = 0; si < snrs.size(); ++si) {
-      const double snr = snrs[si];
-      int hits = 0;
-      int correct_id = 0;
-      int false_alarms = 0;
-      for (int i = 0; i < o.n; ++i) {
-        sp::LookSpec spec;
-        spec.snr = snr;
-        spec.tag_present = true;
-        spec.tag_id = i % renderer.tagCount();
-        auto rng = lookRng(o.seed, snr, 1, i);
-        const cv::Mat img = renderer.render(spec, rng);
-        const auto dets = detector.detect(img);
-        if (i == 0 && !o.dump_dir.empty()) cv::imwrite(o.dump_dir + "/look_snr" + std::to_string(si) + "_tag.png", img);
-        if (!dets.empty()) {
-          ++hits;
-          for (const auto& d : dets)
-            if (d.id == spec.tag_id) {
-              ++correct_id;
-              break;
-            }
-        }
-        spec.tag_present = false;
-        auto rng0 = lookRng(o.seed, snr, 0, i);
-        const cv::Mat img0 = renderer.render(spec, rng0);
-        if (i == 0 && !o.dump_dir.empty())
-          cv::imwrite(o.dump_dir + "/look_snr" + std::to_string(si) + "_empty.png", img0);
-        if (detector.decide(img0)) ++false_alarms;
-      }
-      double dlo, dhi, flo, fhi;
-      wilson(hits, o.n, &dlo, &dhi);
-      wilson(false_alarms, o.n, &flo, &fhi);
-      const double p_d = static_cast<double>(hits) / o.n;
-      const double p_f = static_cast<double>(false_alarms) / o.n;
-      const double id_rate = hits > 0 ? static_cast<double>(correct_id) / hits : 0.0;
-      const double roc = rocPd(p_f, snr, o.nu);
-      const double roc_hi = rocPd(fhi, snr, o.nu);
-      const sp::SnrDegradation deg = sp::degradationForSnr(snr, o.camera);
-      std::printf("%5.2f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %9.4f %9.4f %6.1f %6.3f\n", snr, p_d, dlo, dhi, p_f,
-                  flo, fhi, id_rate, roc, roc_hi, deg.noise_sigma, deg.contrast);
-      std::fflush(stdout);
-      if (csv)
-        csv << snr << ',' << o.n << ',' << p_d << ',' << dlo << ',' << dhi << ',' << p_f << ',' << flo << ',' << fhi
-            << ',' << id_rate << ',' << roc << ',' << roc_hi << ',' << deg.noise_sigma << ',' << deg.contrast << ','
-            << deg.blur_sigma_px << '\n';
-    }
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("# %zu looks rendered + detected in %.1f s (%.2f ms per look)\n", snrs.size() * 2 * o.n, secs,
-                1000.0 * secs / (snrs.size() * 2.0 * o.n));
-    if (!o.out_dir.empty()) std::printf("# wrote %s/camera_roc_study.csv\n", o.out_dir.c_str());
+    runStudy(o, snrs, renderer, detector);
   } catch (const vcli::UsageError& e) {
     return vcli::usageError("camera_roc_study", e);
   } catch (const std::exception& e) {
