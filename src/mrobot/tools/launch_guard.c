@@ -96,27 +96,30 @@ static int reapAll(void) {
   }
 }
 
-int main(int argc, char** argv) {
-  double grace_s = 10.0;
+/* Reads [--grace SECONDS] [--]; returns the index of COMMAND in argv, or -1 after printing
+ * the error. */
+static int parseArgs(int argc, char** argv, double* grace_s) {
   int i = 1;
   if (i + 1 < argc && strcmp(argv[i], "--grace") == 0) {
     char* end = NULL;
-    grace_s = strtod(argv[i + 1], &end);
-    if (end == argv[i + 1] || *end != '\0' || !(grace_s >= 0.0 && grace_s <= 3600.0)) {
+    *grace_s = strtod(argv[i + 1], &end);
+    if (end == argv[i + 1] || *end != '\0' || !(*grace_s >= 0.0 && *grace_s <= 3600.0)) {
       fprintf(stderr, "mrobot_launch_guard: --grace: expected seconds in [0, 3600], got '%s'\n", argv[i + 1]);
-      return 2;
+      return -1;
     }
     i += 2;
   }
   if (i < argc && strcmp(argv[i], "--") == 0) ++i;
   if (i >= argc) {
     fprintf(stderr, "usage: mrobot_launch_guard [--grace SECONDS] [--] COMMAND [ARGS...]\n");
-    return 2;
+    return -1;
   }
-  if (prctl(PR_SET_CHILD_SUBREAPER, 1) != 0) {
-    perror("mrobot_launch_guard: PR_SET_CHILD_SUBREAPER");
-    return 2;
-  }
+  return i;
+}
+
+/* Forks and execs the launcher (it gets SIGTERM if the guard dies) and installs the handlers
+ * that forward SIGINT, SIGTERM and SIGHUP to it; returns its pid, or -1. */
+static pid_t startLauncher(char** command) {
   /* block the forwarded signals until the handlers know the launcher's pid */
   sigset_t fwd, old;
   sigemptyset(&fwd);
@@ -128,14 +131,14 @@ int main(int argc, char** argv) {
   const pid_t child = fork();
   if (child < 0) {
     perror("mrobot_launch_guard: fork");
-    return 2;
+    return -1;
   }
   if (child == 0) {
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != guard) _exit(127); /* the guard died before the prctl */
     sigprocmask(SIG_SETMASK, &old, NULL);
-    execvp(argv[i], argv + i);
-    fprintf(stderr, "mrobot_launch_guard: cannot run '%s': %s\n", argv[i], strerror(errno));
+    execvp(command[0], command);
+    fprintf(stderr, "mrobot_launch_guard: cannot run '%s': %s\n", command[0], strerror(errno));
     _exit(127);
   }
   g_launcher = child;
@@ -147,40 +150,61 @@ int main(int argc, char** argv) {
   sigaction(SIGTERM, &sa, NULL);
   sigaction(SIGHUP, &sa, NULL);
   sigprocmask(SIG_SETMASK, &old, NULL);
+  return child;
+}
 
+/* Waits for the launcher (reaping the orphans that exit meanwhile); returns its exit status
+ * (128 + signal if it was killed), or -1 if waiting failed. */
+static int waitLauncher(pid_t child) {
   int status = 0;
-  for (;;) { /* until the launcher exits; orphans that exit meanwhile are reaped too */
+  for (;;) {
     const pid_t r = waitpid(-1, &status, 0);
     if (r == child) break;
     if (r < 0 && errno != EINTR) {
       perror("mrobot_launch_guard: waitpid");
-      return 2;
+      return -1;
     }
   }
   g_launcher = 0;
-  const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
 
-  /* the launcher is gone: nothing it started may stay. As roslaunch does: SIGINT (a clean
-   * shutdown: rosbag closes its bag), SIGTERM after the grace time, SIGKILL 2 s later. Orphans
-   * of the orphans arrive here too and get the signal of the phase they arrive in. */
-  if (!reapAll()) {
-    pid_t pids[4096];
-    const int left = childPids(pids, 4096);
-    if (left > 0)
-      fprintf(stderr, "mrobot_launch_guard: '%s' ended (status %d) and left %d process(es): stopping them\n", argv[i],
-              rc, left);
-    const int sigs[3] = {SIGINT, SIGTERM, SIGKILL};
-    const double waits[3] = {grace_s, 2.0, 1e9};
-    for (int phase = 0; phase < 3; ++phase) {
-      static pid_t sent[4096];
-      int nsent = 0;
-      const double deadline = now() + waits[phase];
-      while (!reapAll() && now() < deadline) {
-        signalChildren(sigs[phase], sent, &nsent, 4096);
-        usleep(50000);
-      }
-      if (reapAll()) break;
+/* The launcher is gone: nothing it started may stay. As roslaunch does: SIGINT (a clean
+ * shutdown: rosbag closes its bag), SIGTERM after the grace time, SIGKILL 2 s later. Orphans
+ * of the orphans arrive here too and get the signal of the phase they arrive in. */
+static void stopOrphans(double grace_s, const char* launcher, int rc) {
+  if (reapAll()) return;
+  pid_t pids[4096];
+  const int left = childPids(pids, 4096);
+  if (left > 0)
+    fprintf(stderr, "mrobot_launch_guard: '%s' ended (status %d) and left %d process(es): stopping them\n", launcher,
+            rc, left);
+  const int sigs[3] = {SIGINT, SIGTERM, SIGKILL};
+  const double waits[3] = {grace_s, 2.0, 1e9};
+  for (int phase = 0; phase < 3; ++phase) {
+    static pid_t sent[4096];
+    int nsent = 0;
+    const double deadline = now() + waits[phase];
+    while (!reapAll() && now() < deadline) {
+      signalChildren(sigs[phase], sent, &nsent, 4096);
+      usleep(50000);
     }
+    if (reapAll()) break;
   }
+}
+
+int main(int argc, char** argv) {
+  double grace_s = 10.0;
+  const int i = parseArgs(argc, argv, &grace_s);
+  if (i < 0) return 2;
+  if (prctl(PR_SET_CHILD_SUBREAPER, 1) != 0) {
+    perror("mrobot_launch_guard: PR_SET_CHILD_SUBREAPER");
+    return 2;
+  }
+  const pid_t child = startLauncher(argv + i);
+  if (child < 0) return 2;
+  const int rc = waitLauncher(child);
+  if (rc < 0) return 2;
+  stopOrphans(grace_s, argv[i], rc);
   return rc;
 }
