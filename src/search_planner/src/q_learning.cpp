@@ -325,9 +325,10 @@ bool QLearner::policySettled(int episodes, bool& path_dirty, PolicyWatch& w) {
   return episodes >= config_.min_episodes && w.quiet >= config_.policy_patience;
 }
 
+/// Checks the call's arguments and sets up its constants and tables (call_, Q, rewards).
 template <int kMoves>
-QLearningResult QLearner::learn(int nx, int ny, const std::vector<double>& reward, int start, int goal, LearnerRng& rng,
-                                double initial_heading_rad, const std::vector<double>* reward_after) {
+void QLearner::beginCall(int nx, int ny, const std::vector<double>& reward, int start, int goal, LearnerRng& rng,
+                         double initial_heading_rad, const std::vector<double>* reward_after) {
   const int n = nx * ny;
   if (nx < 1 || ny < 1 || static_cast<int>(reward.size()) != n)
     throw std::invalid_argument("cell_reward: size must be nx * ny");
@@ -347,7 +348,13 @@ QLearningResult QLearner::learn(int nx, int ny, const std::vector<double>& rewar
   const bool have_heading = std::isfinite(initial_heading_rad);
   for (int a = 0; a < kActions; ++a)  // turn of each first move from the vehicle's heading
     call_.turn0[a] = have_heading ? std::fabs(vehicle_sims::angleDiff(directions().dir[a], initial_heading_rad)) : 0.0;
+}
 
+template <int kMoves>
+QLearningResult QLearner::learn(int nx, int ny, const std::vector<double>& reward, int start, int goal, LearnerRng& rng,
+                                double initial_heading_rad, const std::vector<double>* reward_after) {
+  beginCall<kMoves>(nx, ny, reward, start, goal, rng, initial_heading_rad, reward_after);
+  const int n = call_.n;
   QLearningResult res;
   const double tol = config_.tolerance * std::max(call_.r_max, 1e-12);
   const bool by_policy = config_.convergence == QLearningConvergence::kPolicy;

@@ -132,6 +132,9 @@ class QLearner {
     int quiet = 0;
   };
   template <int kMoves>
+  void beginCall(int nx, int ny, const std::vector<double>& cell_reward, int start, int goal, LearnerRng& rng,
+                 double initial_heading_rad, const std::vector<double>* reward_after);
+  template <int kMoves>
   void initTables(const std::vector<double>& cell_reward, const std::vector<double>* reward_after, LearnerRng& rng);
   template <int kMoves>
   bool greedyPath(std::vector<int>& path);
