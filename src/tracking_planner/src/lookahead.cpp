@@ -159,14 +159,13 @@ LookaheadMapper::LookaheadMapper(const LookaheadConfig& config, SnrFunction snr,
   require(static_cast<bool>(snr_), "empty SNR function");
   require(static_cast<bool>(payout_), "empty payout function");
   if (config_.use_payout_table) {
-    table_.emplace_back(payout_, config_.prior, config_.table_min_snr_db, config_.table_max_snr_db,
-                        config_.table_step_db);
+    table_.emplace(payout_, config_.prior, config_.table_min_snr_db, config_.table_max_snr_db, config_.table_step_db);
   }
 }
 
 double LookaheadMapper::payoutForSnrDb(double snr_db) const {
-  if (!table_.empty()) {
-    return table_.front()(snr_db);
+  if (table_) {
+    return (*table_)(snr_db);
   }
   if (std::isnan(snr_db)) {
     return 0.0;

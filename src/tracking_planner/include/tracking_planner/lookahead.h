@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace tracking_planner {
@@ -215,7 +216,7 @@ class LookaheadMapper {
   LookaheadConfig config_;
   SnrFunction snr_;
   PayoutFunction payout_;
-  std::vector<SnrPayoutTable> table_;  // 0 or 1 element (SnrPayoutTable has no default ctor)
+  std::optional<SnrPayoutTable> table_;  ///< set when config_.use_payout_table
 };
 
 }  // namespace tracking_planner
