@@ -4,13 +4,16 @@ holds at least --min-pixels pixels of the colour of each named display of the rv
 
 Usage: check_snapshot.py IMAGE.png --rviz CONFIG.rviz --display NAME [--display NAME ...]
                          [--min-pixels N] [--tolerance T]
+       check_snapshot.py IMAGE.png --rviz CONFIG.rviz --view-only
 
 The colours come from the config (the display's `Color`), the 3D view is found as the columns
 mostly of the config's `Background Color` (the dock and tool bars are not); a pixel counts when
 each of its channels is within --tolerance (0-255) of the display's colour. An empty view (a
 fixed frame in which the data are off-screen, a transform that never arrives, a display that
 receives nothing) shows the background and grid only. Exit status 0 when every display is
-seen, 1 when one is not (naming it and its count), 2 on bad input.
+seen, 1 when one is not (naming it and its count), 2 on bad input. --view-only checks only that
+rviz shows its 3D view (its main window is up, not its splash screen): rviz_snapshot.sh waits
+for that before it takes a snapshot.
 """
 import argparse
 import sys
@@ -70,7 +73,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("image")
     ap.add_argument("--rviz", required=True, help="the rviz config the snapshot was taken with")
-    ap.add_argument("--display", action="append", required=True, help="display name (repeatable)")
+    ap.add_argument("--display", action="append", default=[], help="display name (repeatable)")
+    ap.add_argument("--view-only", action="store_true", help="only check that the 3D view is shown")
     ap.add_argument("--min-pixels", type=int, default=20)
     ap.add_argument("--tolerance", type=int, default=20)
     a = ap.parse_args(argv)
@@ -78,6 +82,8 @@ def main(argv=None):
         fail_input("--min-pixels must be >= 1, got %d" % a.min_pixels)
     if not 0 <= a.tolerance <= 255:
         fail_input("--tolerance must be in [0, 255], got %d" % a.tolerance)
+    if not a.display and not a.view_only:
+        fail_input("name at least one --display (or --view-only)")
     colours, background = display_colours(a.rviz)
     for name in a.display:
         if name not in colours:
@@ -94,6 +100,9 @@ def main(argv=None):
     if view is None:
         print("check_snapshot: %s: no 3D view of background %s found" % (a.image, ";".join(map(str, background))))
         return 1
+    if a.view_only:
+        print("check_snapshot: %s: 3D view %dx%d shown" % (a.image, view.shape[1], view.shape[0]))
+        return 0
     bad = 0
     for name in a.display:
         n = count(view, colours[name], a.tolerance)

@@ -111,11 +111,25 @@ run_mission() {  # run_mission NAME TIMEOUT_S HEADLINE_KEY [launch args...]
     # from start to end (rviz keeps the last state when the player stops)
     local dur; dur=$(rosbag info --yaml --key=duration "$dir/$name.bag" 2>/dev/null || echo 300)
     local prate; prate=$(awk -v d="$dur" 'BEGIN { r = d / 15.0; if (r < 1) r = 1; printf "%.1f", r }')
+    # rviz first, as a user would open it: the bag is played once its 3D view is up, and the
+    # snapshot is taken when the player has finished
     cpid=$(start_core)
+    local ready="$dir/replay.ready" go="$dir/replay.go"
+    rm -f "$ready" "$go"
+    MROBOT_RVIZ_READY_FILE="$ready" MROBOT_RVIZ_GO_FILE="$go" \
+      bash scripts/rviz_snapshot.sh "rviz/$name.rviz" "$dir/replay" 3 1 > "$dir/snapshot_replay.log" 2>&1 &
+    spid=$!
+    local t_ready=$SECONDS
+    while [ ! -e "$ready" ] && kill -0 "$spid" 2>/dev/null && [ $((SECONDS - t_ready)) -lt 150 ]; do sleep 0.5; done
     "${MROBOT_GUARD[@]}" roslaunch --wait launch/replay.launch bag:="$dir/$name.bag" mission:="$name" rviz:=false rate:="$prate" \
       > "$dir/replay.log" 2>&1 &
     local rpid=$!
-    bash scripts/rviz_snapshot.sh "rviz/$name.rviz" "$dir/replay" 25 1 > "$dir/snapshot_replay.log" 2>&1
+    # the launch ends with the player (the bag played to its end); bounded in case it hangs
+    local t_play=$SECONDS
+    while kill -0 "$rpid" 2>/dev/null && [ $((SECONDS - t_play)) -lt 120 ]; do sleep 0.5; done
+    touch "$go"
+    wait "$spid" 2>/dev/null
+    rm -f "$ready" "$go"
     stop_launch "$rpid"; stop_launch "$cpid"
   fi
   # the end and replay snapshots must show the mission: pixels of its truth path's colour

@@ -5,6 +5,13 @@
 # Usage: scripts/rviz_snapshot.sh CONFIG.rviz OUT_PREFIX [WAIT_S] [COUNT] [INTERVAL_S]
 #   waits WAIT_S wall seconds after rviz started (default 15), then writes COUNT (default 1)
 #   screenshots OUT_PREFIX.png or OUT_PREFIX-<k>.png, INTERVAL_S apart (default 5).
+# The first screenshot waits (up to MROBOT_RVIZ_READY_S more seconds, default 40) until rviz
+# shows its 3D view (check_snapshot.py --view-only), not its splash screen. An rviz still on
+# its splash then is restarted once: rviz 1.14 can deadlock while it loads its plugins if tf2
+# logs a warning at that moment (tf2's console_bridge lock against the dynamic loader's).
+# For a replay: with MROBOT_RVIZ_READY_FILE set, the file is created once the 3D view is up (so
+# that the bag is played into a ready rviz); with MROBOT_RVIZ_GO_FILE set, the screenshots wait
+# until that file exists (the player has finished), then 2 s for rviz to draw the last data.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
 [ $# -ge 2 ] || { sed -n '2,8p' "$0"; exit 2; }
@@ -22,9 +29,47 @@ trap cleanup EXIT
 export DISPLAY=":$disp"
 for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X$disp" ] && break; sleep 0.1; done
 mrobot_source_devel
-rviz -d "$config" > "${prefix}.rviz.log" 2>&1 &
-rviz_pid=$!
+ready_s="${MROBOT_RVIZ_READY_S:-40}"
+start_rviz() {
+  rviz -d "$config" >> "${prefix}.rviz.log" 2>&1 &
+  rviz_pid=$!
+}
+# shows rviz its 3D view? (a screenshot checked against the config's background colour)
+view_up() {
+  import -window root "${prefix}.probe.png" 2> /dev/null \
+    && python3 "$MROBOT_WS/scripts/check_snapshot.py" "${prefix}.probe.png" --rviz "$config" --view-only > /dev/null 2>&1
+}
+# waits up to $1 s for the 3D view; 0 when it is up
+wait_view() {
+  local t0=$SECONDS
+  while ! view_up; do
+    kill -0 "$rviz_pid" 2>/dev/null || return 1
+    [ $((SECONDS - t0)) -ge "$1" ] && return 1
+    sleep 2
+  done
+}
+: > "${prefix}.rviz.log"
+start_rviz
 sleep "$wait_s"
+if ! wait_view "$ready_s"; then
+  echo "rviz_snapshot: rviz did not show its 3D view ${ready_s} s after the wait: restarting it once" | tee -a "${prefix}.rviz.log" >&2
+  kill "$rviz_pid" 2>/dev/null || true
+  sleep 1
+  kill -9 "$rviz_pid" 2>/dev/null || true
+  start_rviz
+  sleep "$wait_s"
+  wait_view "$ready_s" || echo "rviz_snapshot: rviz still shows no 3D view; taking the snapshot anyway" >&2
+fi
+rm -f "${prefix}.probe.png"
+[ -n "${MROBOT_RVIZ_READY_FILE:-}" ] && touch "$MROBOT_RVIZ_READY_FILE"
+if [ -n "${MROBOT_RVIZ_GO_FILE:-}" ]; then
+  t0=$SECONDS
+  while [ ! -e "$MROBOT_RVIZ_GO_FILE" ]; do
+    [ $((SECONDS - t0)) -ge "${MROBOT_RVIZ_GO_TIMEOUT_S:-900}" ] && { echo "rviz_snapshot: no $MROBOT_RVIZ_GO_FILE after ${MROBOT_RVIZ_GO_TIMEOUT_S:-900} s" >&2; exit 1; }
+    sleep 0.5
+  done
+  sleep 2
+fi
 for k in $(seq "$count"); do
   out="${prefix}.png"; [ "$count" -gt 1 ] && out="${prefix}-${k}.png"
   kill -0 "$rviz_pid" 2>/dev/null || { echo "rviz_snapshot: rviz died, see ${prefix}.rviz.log" >&2; exit 1; }
