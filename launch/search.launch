@@ -35,7 +35,7 @@
     </node>
   </group>
 
-  <node if="$(eval sensor == 'roc')" pkg="search_planner" type="search_sensor_node" name="search_sensor">
+  <node if="$(eval sensor == 'roc')" pkg="world_sims" type="search_sensor_node" name="search_sensor">
     <param name="config" value="$(arg config)"/>
     <param name="overlay" value="$(arg overlay)"/>
     <param name="env" value="$(arg env)"/>

@@ -13,7 +13,7 @@
         args="0 0 -0.3 0 1.5707963267948966 0 uuv1/base_link uuv1/camera"/>
   <node pkg="tf2_ros" type="static_transform_publisher" name="uuv1_camera_optical_tf"
         args="0 0 0 -1.5707963267948966 0 -1.5707963267948966 uuv1/camera uuv1/camera_optical"/>
-  <node pkg="search_planner" type="camera_seabed_sim_node" name="camera_seabed_sim">
+  <node pkg="world_sims" type="camera_seabed_sim_node" name="camera_seabed_sim">
     <rosparam command="load" file="$(find search_planner)/config/camera_search.yaml"/>
     <param name="snr_env" value="$(arg env)"/>
     <param name="seed" value="$(arg seed)"/>

@@ -50,7 +50,7 @@
       <rosparam command="load" file="$(dirname)/../config/tracking/target_ros.yaml"/>
     </node>
   </group>
-  <node pkg="tracking_planner" type="tracking_scenario_node" name="tracking_scenario">
+  <node pkg="world_sims" type="tracking_scenario_node" name="tracking_scenario">
     <param name="trial" value="$(arg trial)"/>
     <param name="solution" value="$(eval 'uuv' if uuv else 'lbl')"/>
     <param if="$(eval trials_file != '')" name="trials_file" value="$(arg trials_file)"/>
@@ -68,7 +68,7 @@
     <group ns="uuv3"><node pkg="vehicle_sims" type="vehicle_sim_node" name="sim" required="true">
       <rosparam command="load" file="$(dirname)/../config/tracking/uuv_ros.yaml"/>
       <param name="name" value="uuv3"/><param name="seed" value="3"/></node></group>
-    <node pkg="tracking_planner" type="acoustic_channel_node" name="acoustic_channel">
+    <node pkg="world_sims" type="acoustic_channel_node" name="acoustic_channel">
       <param name="trial" value="$(arg trial)"/>
       <param name="solution" value="uuv"/>
       <param if="$(eval trials_file != '')" name="trials_file" value="$(arg trials_file)"/>
@@ -93,7 +93,7 @@
   </group>
 
   <group if="$(arg lbl)">
-    <node pkg="tracking_planner" type="acoustic_channel_node" name="acoustic_channel_lbl">
+    <node pkg="world_sims" type="acoustic_channel_node" name="acoustic_channel_lbl">
       <param name="trial" value="$(arg trial)"/>
       <param name="solution" value="lbl"/>
       <param if="$(eval trials_file != '')" name="trials_file" value="$(arg trials_file)"/>

@@ -32,6 +32,8 @@
   <depend>libopencv-dev</depend>
   <depend>boost</depend>
 
+  <!-- launch/ and test/ (this package's) start the simulated world's nodes -->
+  <exec_depend>world_sims</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

@@ -17,7 +17,7 @@ find_package(benchmark QUIET)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_camera
   CATKIN_DEPENDS geometry_msgs mrobot_msgs nav_msgs roscpp sensor_msgs std_msgs visualization_msgs
   DEPENDS Boost
 )
@@ -43,12 +43,6 @@ add_library(${PROJECT_NAME}_core
 )
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${SP_WARN})
 target_link_libraries(${PROJECT_NAME}_core ${NLOPT_LIBRARIES} ${YAML_CPP_LIBRARIES} yaml-cpp Threads::Threads)
-
-# ROS glue: the ROC search sensor node.
-add_executable(search_sensor_node nodes/search_sensor_node.cpp src/ros/search_sensor.cpp)
-target_compile_options(search_sensor_node PRIVATE ${SP_WARN})
-target_link_libraries(search_sensor_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
-add_dependencies(search_sensor_node ${catkin_EXPORTED_TARGETS})
 
 # CLIs
 add_executable(payout_table tools/payout_table.cpp)
@@ -76,8 +70,9 @@ if(benchmark_FOUND)
 endif()
 
 # --- camera/apriltag sensor mode ---
-# Sensor mode `camera`: simulated seabed camera with tag36h11 targets + AprilTag
-# detector. Core library ${PROJECT_NAME}_camera is ROS-free (OpenCV + apriltag).
+# Sensor mode `camera`: simulated seabed camera with tag36h11 targets (its node is world_sims'
+# camera_seabed_sim_node) + the AprilTag detector the vehicle runs. Core library
+# ${PROJECT_NAME}_camera is ROS-free (OpenCV + apriltag).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(apriltag REQUIRED)
 find_package(cv_bridge REQUIRED)
@@ -95,15 +90,12 @@ target_compile_options(${PROJECT_NAME}_camera PRIVATE ${SP_WARN})
 # CameraSensor uses SearchGrid (search_grid.h) from ${PROJECT_NAME}_core.
 target_link_libraries(${PROJECT_NAME}_camera ${PROJECT_NAME}_core ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils)
 
-foreach(cam_node camera_seabed_sim_node apriltag_detector_node)
-  add_executable(${cam_node} nodes/${cam_node}.cpp)
-  target_include_directories(${cam_node} SYSTEM PRIVATE ${cv_bridge_INCLUDE_DIRS} ${image_transport_INCLUDE_DIRS})
-  target_compile_options(${cam_node} PRIVATE ${SP_WARN})
-  target_link_libraries(${cam_node} ${PROJECT_NAME}_camera ${PROJECT_NAME}_core ${catkin_LIBRARIES} ${cv_bridge_LIBRARIES}
-    ${image_transport_LIBRARIES})
-  add_dependencies(${cam_node} ${catkin_EXPORTED_TARGETS})
-endforeach()
-target_sources(camera_seabed_sim_node PRIVATE src/ros/camera_seabed_sim.cpp)  # the node's class
+add_executable(apriltag_detector_node nodes/apriltag_detector_node.cpp)
+target_include_directories(apriltag_detector_node SYSTEM PRIVATE ${cv_bridge_INCLUDE_DIRS} ${image_transport_INCLUDE_DIRS})
+target_compile_options(apriltag_detector_node PRIVATE ${SP_WARN})
+target_link_libraries(apriltag_detector_node ${PROJECT_NAME}_camera ${PROJECT_NAME}_core ${catkin_LIBRARIES}
+  ${cv_bridge_LIBRARIES} ${image_transport_LIBRARIES})
+add_dependencies(apriltag_detector_node ${catkin_EXPORTED_TARGETS})
 
 add_executable(camera_roc_study tools/camera_roc_study.cpp)
 target_compile_options(camera_roc_study PRIVATE ${SP_WARN})
@@ -127,12 +119,6 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_camera_roc_study_cli PRIVATE CAMERA_ROC_STUDY_EXE="$<TARGET_FILE:camera_roc_study>")
   target_link_libraries(test_camera_roc_study_cli ${GTEST_MAIN_LIBRARIES})
   add_dependencies(test_camera_roc_study_cli camera_roc_study)
-  add_rostest_gtest(test_apriltag_node_io test/apriltag_detector_node.test test/test_apriltag_node_io.cpp)
-  if(TARGET test_apriltag_node_io)
-    target_compile_options(test_apriltag_node_io PRIVATE ${SP_WARN})
-    target_link_libraries(test_apriltag_node_io ${catkin_LIBRARIES})
-    add_dependencies(test_apriltag_node_io camera_seabed_sim_node apriltag_detector_node ${catkin_EXPORTED_TARGETS})
-  endif()
   add_rostest_gtest(test_apriltag_trigger_io test/apriltag_detector_waypoints.test test/test_apriltag_trigger_io.cpp)
   if(TARGET test_apriltag_trigger_io)
     target_compile_options(test_apriltag_trigger_io PRIVATE ${SP_WARN})
@@ -141,13 +127,13 @@ if(CATKIN_ENABLE_TESTING)
   endif()
 endif()
 
-install(TARGETS apriltag_detector_node camera_roc_study camera_seabed_sim_node ${PROJECT_NAME}_camera
+install(TARGETS apriltag_detector_node camera_roc_study ${PROJECT_NAME}_camera
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # --- end camera/apriltag sensor mode ---
 
-install(TARGETS payout_table ${PROJECT_NAME}_core search_sensor_node search_study
+install(TARGETS payout_table ${PROJECT_NAME}_core search_study
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -185,16 +171,6 @@ if(CATKIN_ENABLE_TESTING)
   get_filename_component(SP_REAL_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   target_compile_definitions(test_search_mission PRIVATE SEARCH_CONFIG_DIR="${SP_REAL_DIR}/../../config/search")
   target_link_libraries(test_search_mission ${PROJECT_NAME}_core ${GTEST_MAIN_LIBRARIES})
-
-  add_rostest_gtest(test_search_sensor_node test/search_sensor_node.test test/test_search_sensor_node.cpp)
-  target_compile_options(test_search_sensor_node PRIVATE ${SP_WARN})
-  target_link_libraries(test_search_sensor_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
-  add_dependencies(test_search_sensor_node search_sensor_node ${catkin_EXPORTED_TARGETS})
-  add_rostest_gtest(test_search_sensor_bad_config test/search_sensor_bad_config.test test/test_search_sensor_bad_config.cpp)
-  target_compile_options(test_search_sensor_bad_config PRIVATE ${SP_WARN})
-  target_compile_definitions(test_search_sensor_bad_config PRIVATE SEARCH_SENSOR_NODE_EXE="$<TARGET_FILE:search_sensor_node>")
-  target_link_libraries(test_search_sensor_bad_config ${catkin_LIBRARIES})
-  add_dependencies(test_search_sensor_bad_config search_sensor_node ${catkin_EXPORTED_TARGETS})
 endif()
 
 # libFuzzer harnesses (scripts/fuzz.sh): only in the clang sanitizer build space (-DMROBOT_FUZZ=ON).

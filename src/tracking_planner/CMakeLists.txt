@@ -108,28 +108,6 @@ add_executable(tracking_trials tools/tracking_trials.cpp)
 target_compile_options(tracking_trials PRIVATE ${TP_WARN})
 target_link_libraries(tracking_trials ${PROJECT_NAME}_core ${PROJECT_NAME}_paths Boost::program_options Threads::Threads)
 
-# The survey's CNA range channel (the world's side of the survey ranging): ROS-free core in
-# ${PROJECT_NAME}_core, shared by this node and mrobot's lockstep survey batch.
-add_executable(survey_range_channel_node nodes/survey_range_channel_node.cpp)
-target_compile_options(survey_range_channel_node PRIVATE ${TP_WARN})
-target_link_libraries(survey_range_channel_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
-add_dependencies(survey_range_channel_node ${catkin_EXPORTED_TARGETS})
-install(TARGETS survey_range_channel_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-
-# The world's side of a tracking trial in ROS: sets up the simulators (start poses, the
-# target's scripted legs) and publishes the mission start.
-add_executable(tracking_scenario_node nodes/tracking_scenario_node.cpp)
-target_compile_options(tracking_scenario_node PRIVATE ${TP_WARN})
-target_link_libraries(tracking_scenario_node ${PROJECT_NAME}_core ${PROJECT_NAME}_paths ${catkin_LIBRARIES})
-add_dependencies(tracking_scenario_node ${catkin_EXPORTED_TARGETS})
-install(TARGETS tracking_scenario_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-
-# ROS glue: the simulated acoustic channel node.
-add_executable(acoustic_channel_node nodes/acoustic_channel_node.cpp src/ros/acoustic_channel_node.cpp)
-target_compile_options(acoustic_channel_node PRIVATE ${TP_WARN})
-target_link_libraries(acoustic_channel_node ${PROJECT_NAME}_core ${PROJECT_NAME}_paths ${catkin_LIBRARIES})
-add_dependencies(acoustic_channel_node ${catkin_EXPORTED_TARGETS})
-
 # Benchmarks (separate commands printing figures, never tests)
 if(benchmark_FOUND)
   add_executable(bench_tracking bench/bench_tracking.cpp)
@@ -141,7 +119,7 @@ endif()
 catkin_install_python(PROGRAMS scripts/plot_tracking.py scripts/make_tracking_results.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS acoustic_channel_node ${PROJECT_NAME}_core ${PROJECT_NAME}_paths tracking_trials
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_paths tracking_trials
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -160,11 +138,6 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_tracking_trials_cli PRIVATE TRACKING_TRIALS_BIN="$<TARGET_FILE:tracking_trials>")
   target_link_libraries(test_tracking_trials_cli ${PROJECT_NAME}_core ${PROJECT_NAME}_paths gtest_main)
   add_dependencies(test_tracking_trials_cli tracking_trials)
-  find_package(rostest REQUIRED)
-  add_rostest_gtest(test_acoustic_channel_node test/acoustic_channel_node.test test/test_acoustic_channel_node.cpp)
-  target_compile_options(test_acoustic_channel_node PRIVATE ${TP_WARN})
-  target_link_libraries(test_acoustic_channel_node ${catkin_LIBRARIES})
-  add_dependencies(test_acoustic_channel_node acoustic_channel_node ${catkin_EXPORTED_TARGETS})
 endif()
 
 # libFuzzer harnesses (scripts/fuzz.sh): only in the clang sanitizer build space (-DMROBOT_FUZZ=ON).

@@ -30,7 +30,7 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/image_encodings.h>
 
-#include "../src/ros/grid_params.h"
+#include "search_planner/ros/grid_params.h"
 #include "search_planner/camera_apriltag_detector.h"
 #include "search_planner/camera_look_trigger.h"
 #include "search_planner/camera_sensor.h"

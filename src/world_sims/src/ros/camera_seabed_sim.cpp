@@ -5,7 +5,7 @@
 #include <cv_bridge/cv_bridge.h>
 #include <sensor_msgs/image_encodings.h>
 
-#include "grid_params.h"
+#include "search_planner/ros/grid_params.h"
 
 #include "vehicle_sims/angles.h"
 
