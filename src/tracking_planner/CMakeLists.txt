@@ -35,13 +35,9 @@ install(DIRECTORY ${TP_CONFIG_REAL}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINAT
 # ROS-free core library (no roscpp). The collaborative planner appends its
 # sources to TP_CORE_SOURCES in the marked section below.
 set(TP_CORE_SOURCES
-  src/acoustics.cpp
-  src/survey_range_channel.cpp
-  src/detection_model.cpp
   src/trilateration.cpp
   src/particle_filter.cpp
   src/trial_world.cpp
-  src/acoustic_channel.cpp
   src/target_tracker.cpp
   src/pcrlb.cpp
   src/trial_config.cpp
@@ -49,6 +45,7 @@ set(TP_CORE_SOURCES
   src/tracking_lead.cpp
   src/tracking_vehicles.cpp
   src/tracking_mission.cpp
+  src/world_acoustics.cpp
 )
 
 # --- planner ---
@@ -126,7 +123,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_paths tracking_trials
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(t test_acoustics test_survey_range_channel test_trilateration test_particle_filter test_mission test_fault_trial test_tracking_lead test_target_tracker)
+  foreach(t test_world_acoustics test_trilateration test_particle_filter test_mission test_fault_trial test_tracking_lead test_target_tracker)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_compile_options(${t} PRIVATE ${TP_WARN})
     target_link_libraries(${t} ${PROJECT_NAME}_core ${PROJECT_NAME}_paths gtest_main)

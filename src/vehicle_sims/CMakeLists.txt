@@ -29,16 +29,22 @@ set(VS_WARNINGS -Wall -Wextra -Wpedantic -Werror)
 include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
-# ROS-free core (no roscpp): the vehicle models and the lockstep World, and the survey's
-# world (floating target, its footprint, the UAV camera model and its renderer, the parameter
-# sources their loaders read), shared by the world's nodes and by mrobot's survey core.
+# ROS-free core (no roscpp): the vehicle models and the lockstep World, the survey's world
+# (floating target, its footprint, the UAV camera model and its renderer, the parameter
+# sources their loaders read) and the underwater acoustics (sonar equation, the detection-model
+# interface, the tracking trials' acoustic channel and the survey's CNA range channel), shared
+# by the world's nodes and batch worlds and by the planners' predictions.
 add_library(${PROJECT_NAME}_core
+  src/acoustic_channel.cpp
+  src/acoustics.cpp
   src/camera_model.cpp
   src/config.cpp
   src/dead_reckoning.cpp
+  src/detection_model.cpp
   src/floating_target.cpp
   src/footprint.cpp
   src/param_source.cpp
+  src/survey_range_channel.cpp
   src/target_renderer.cpp
   src/target_vehicle.cpp
   src/uav.cpp
@@ -117,6 +123,7 @@ install(FILES image_transport_plugins.xml
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_add_gtest(test_core_models
+    test/test_acoustics.cpp
     test/test_config.cpp
     test/test_dead_reckoning.cpp
     test/test_kinematics.cpp

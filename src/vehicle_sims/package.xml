@@ -2,7 +2,7 @@
 <package format="3">
   <name>vehicle_sims</name>
   <version>0.1.0</version>
-  <description>Kinematic simulators of the mrobot vehicles (UUV with dead reckoning, USV, quadrotor UAV, scripted target), a ROS-free core library with a lockstep World harness and the survey's world (floating target, footprint, UAV camera model and renderer, parameter sources), one ROS node per vehicle, the UAV camera simulator and a /clock publisher.</description>
+  <description>Kinematic simulators of the mrobot vehicles (UUV with dead reckoning, USV, quadrotor UAV, scripted target), a ROS-free core library with a lockstep World harness, the survey's world (floating target, footprint, UAV camera model and renderer, parameter sources) and the underwater acoustics (sonar equation, detection-model interface, the tracking acoustic channel and the survey's CNA range channel), one ROS node per vehicle, the UAV camera simulator and a /clock publisher.</description>
   <maintainer email="mrobot@example.org">mrobot developers</maintainer>
   <license>BSD</license>
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <tracking_planner/world_acoustics.h>
 #include <vehicle_sims/world.h>
 
 #include "mrobot/footprint_extractor.h"
@@ -150,7 +151,7 @@ void captureFootprint(const BatchConfig& cfg, const vehicle_sims::Vehicle& uav, 
 }
 
 // Applies the range fixes whose delivery time has come.
-void deliverRangeFixes(double t, std::deque<tracking_planner::RangeDelivery>& in_flight, vehicle_sims::Uuv& uuv,
+void deliverRangeFixes(double t, std::deque<vehicle_sims::RangeDelivery>& in_flight, vehicle_sims::Uuv& uuv,
                        SurveyMission& mission, BatchResult& res) {
   while (!in_flight.empty() && in_flight.front().deliver_time_s <= t + 1e-9) {
     const auto& d = in_flight.front();
@@ -221,8 +222,10 @@ BatchResult runSurveyBatch(const BatchConfig& cfg) {
   std::map<std::string, vehicle_sims::Vehicle*> by_name{{"uav", &uav}, {"usv", &usv}, {"uuv", &uuv}};
 
   std::mt19937_64 render_rng(seeder());
-  tracking_planner::SurveyRangeChannel channel(cfg.channel, seeder());
-  std::deque<tracking_planner::RangeDelivery> in_flight;
+  vehicle_sims::SurveyRangeChannel channel(
+      cfg.channel, seeder(),
+      cfg.channel.model == "acoustic" ? tracking_planner::makeInformationOptimalDetectionModel() : nullptr);
+  std::deque<vehicle_sims::RangeDelivery> in_flight;
   FootprintExtractor extractor;
   const Footprint truth_fp = cfg.target.footprint();
 

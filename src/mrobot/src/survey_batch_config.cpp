@@ -55,8 +55,8 @@ BatchConfig loadBatchConfig(const std::string& dir, const std::string& target,
   return b;
 }
 
-tracking_planner::SurveyRangeChannelConfig loadRangeChannelConfig(const ParamSource& p, const SurveyMissionConfig& m) {
-  tracking_planner::SurveyRangeChannelConfig c;
+vehicle_sims::SurveyRangeChannelConfig loadRangeChannelConfig(const ParamSource& p, const SurveyMissionConfig& m) {
+  vehicle_sims::SurveyRangeChannelConfig c;
   c.acoustic_range_m = m.cna.acoustic_range_m;
   p.get("range_sigma_m", &c.range_sigma_m);
   p.get("range_channel.model", &c.model);
@@ -73,9 +73,9 @@ tracking_planner::SurveyRangeChannelConfig loadRangeChannelConfig(const ParamSou
   p.get("range_channel.acoustics.ph", &a.ph);
   p.get("range_channel.acoustics.depth_m", &a.depth_m);
   p.get("range_channel.acoustics.noise_level_db", &a.noise_level_db);
-  std::string spreading = tracking_planner::toString(a.spreading);
+  std::string spreading = vehicle_sims::toString(a.spreading);
   p.get("range_channel.acoustics.spreading", &spreading);
-  a.spreading = tracking_planner::spreadingFromString(spreading);
+  a.spreading = vehicle_sims::spreadingFromString(spreading);
   p.get("range_channel.acoustics.transition_range_m", &a.transition_range_m);
   c.validate();
   return c;

@@ -5,7 +5,7 @@
 //
 //   tracking_planner_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 
-#include "tracking_planner/acoustics.h"
+#include "tracking_planner/world_acoustics.h"
 #include "tracking_planner/tracking_planner.h"
 
 #include "search_planner/payout.h"

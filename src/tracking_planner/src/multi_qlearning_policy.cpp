@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "search_planner/payout.h"
-#include "tracking_planner/acoustics.h"
+#include "tracking_planner/world_acoustics.h"
 #include "tracking_planner/trial_config.h"
 #include "vehicle_sims/angles.h"
 

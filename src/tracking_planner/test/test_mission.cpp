@@ -6,7 +6,7 @@
 #include <fstream>
 #include <memory>
 
-#include "tracking_planner/acoustic_channel.h"
+#include "tracking_planner/world_acoustics.h"
 #include "tracking_planner/pcrlb.h"
 #include "tracking_planner/policy.h"
 #include "tracking_planner/tracking_mission.h"

@@ -11,9 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "tracking_planner/acoustic_channel.h"
-#include "tracking_planner/acoustics.h"
-#include "tracking_planner/detection_model.h"
+#include "tracking_planner/world_acoustics.h"
 #include "tracking_planner/particle_filter.h"
 #include "tracking_planner/policy.h"
 #include "tracking_planner/tracking_mission.h"

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "tracking_planner/acoustic_channel.h"
+#include "tracking_planner/world_acoustics.h"
 #include "tracking_planner/target_tracker.h"
 #include "tracking_planner/trial_config.h"
 

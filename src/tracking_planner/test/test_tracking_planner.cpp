@@ -12,7 +12,7 @@
 
 #ifdef TRACKING_PLANNER_TEST_REAL_MODELS
 #include "search_planner/payout.h"
-#include "tracking_planner/acoustics.h"
+#include "tracking_planner/world_acoustics.h"
 #include "vehicle_sims/angles.h"
 #endif
 

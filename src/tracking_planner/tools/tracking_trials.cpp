@@ -21,7 +21,7 @@
 #include <thread>
 #include <vector>
 
-#include "tracking_planner/acoustics.h"
+#include "tracking_planner/world_acoustics.h"
 #include "tracking_planner/policy.h"
 #include "tracking_planner/tracking_mission.h"
 #include "tracking_planner/trial_config.h"

@@ -1,7 +1,7 @@
 // survey_range_channel_node: the world's side of the survey's CNA ranging. mrobot asks for a
 // ping on survey/cna_ping (std_msgs/Header, stamp = ping time); this node reads the true
 // USV and UUV positions (usv/ground_truth/odom, uuv/ground_truth/odom), draws the outcome with
-// tracking_planner::SurveyRangeChannel (dropouts, travel time, modem latency) and, when the range
+// vehicle_sims::SurveyRangeChannel (dropouts, travel time, modem latency) and, when the range
 // arrives, publishes it on uuv/range_fix for the UUV's navigation filter (and mrobot's error
 // model). Private parameters: seed, range_channel/{model, acoustic_range_m, range_sigma_m,
 // sound_speed_mps, modem_latency_s, comm_snr_threshold_db}, range_channel/acoustics/{...}
@@ -29,7 +29,8 @@
 #include <ros/ros.h>
 #include <std_msgs/Header.h>
 
-#include "tracking_planner/survey_range_channel.h"
+#include "tracking_planner/world_acoustics.h"
+#include "vehicle_sims/survey_range_channel.h"
 #include <vehicle_sims/process_lifetime.h>
 #include <vehicle_sims/master_watch.h>
 
@@ -41,8 +42,8 @@ void getParam(const ros::NodeHandle& pnh, const std::string& key, T* v) {
     throw std::invalid_argument("parameter " + key + " has the wrong type");
 }
 
-tracking_planner::SurveyRangeChannelConfig loadConfig(const ros::NodeHandle& pnh) {
-  tracking_planner::SurveyRangeChannelConfig c;
+vehicle_sims::SurveyRangeChannelConfig loadConfig(const ros::NodeHandle& pnh) {
+  vehicle_sims::SurveyRangeChannelConfig c;
   // The survey's own keys first (same defaults as mrobot's batch loader), range_channel/* over them.
   getParam(pnh, "cna/acoustic_range_m", &c.acoustic_range_m);
   getParam(pnh, "range_sigma_m", &c.range_sigma_m);
@@ -60,9 +61,9 @@ tracking_planner::SurveyRangeChannelConfig loadConfig(const ros::NodeHandle& pnh
   getParam(pnh, "range_channel/acoustics/ph", &a.ph);
   getParam(pnh, "range_channel/acoustics/depth_m", &a.depth_m);
   getParam(pnh, "range_channel/acoustics/noise_level_db", &a.noise_level_db);
-  std::string spreading = tracking_planner::toString(a.spreading);
+  std::string spreading = vehicle_sims::toString(a.spreading);
   getParam(pnh, "range_channel/acoustics/spreading", &spreading);
-  a.spreading = tracking_planner::spreadingFromString(spreading);
+  a.spreading = vehicle_sims::spreadingFromString(spreading);
   getParam(pnh, "range_channel/acoustics/transition_range_m", &a.transition_range_m);
   c.validate();
   return c;
@@ -70,9 +71,12 @@ tracking_planner::SurveyRangeChannelConfig loadConfig(const ros::NodeHandle& pnh
 
 class SurveyRangeChannelRos {
  public:
-  SurveyRangeChannelRos(ros::NodeHandle nh, const tracking_planner::SurveyRangeChannelConfig& cfg, std::uint64_t seed,
+  SurveyRangeChannelRos(ros::NodeHandle nh, const vehicle_sims::SurveyRangeChannelConfig& cfg, std::uint64_t seed,
                         bool lockstep, double vehicle_step_s)
-      : channel_(cfg, seed), lockstep_(lockstep), vehicle_step_ns_(std::llround(vehicle_step_s * 1e9)) {
+      : channel_(cfg, seed,
+                 cfg.model == "acoustic" ? tracking_planner::makeInformationOptimalDetectionModel() : nullptr),
+        lockstep_(lockstep),
+        vehicle_step_ns_(std::llround(vehicle_step_s * 1e9)) {
     const ros::TransportHints hints = lockstep_ ? ros::TransportHints().tcpNoDelay() : ros::TransportHints();
     // relative names (remap to rename): the world's truth of both vehicles
     usv_sub_ = nh.subscribe<nav_msgs::Odometry>(
@@ -153,7 +157,7 @@ class SurveyRangeChannelRos {
       pending_.pop_front();
     }
   }
-  static mrobot_msgs::RangeMeasurement toMsg(const tracking_planner::RangeDelivery& d) {
+  static mrobot_msgs::RangeMeasurement toMsg(const vehicle_sims::RangeDelivery& d) {
     mrobot_msgs::RangeMeasurement m;
     m.header.stamp = ros::Time(d.deliver_time_s);
     m.header.frame_id = "map";
@@ -178,7 +182,7 @@ class SurveyRangeChannelRos {
     }
   }
 
-  tracking_planner::SurveyRangeChannel channel_;
+  vehicle_sims::SurveyRangeChannel channel_;
   bool lockstep_ = false;
   std::int64_t vehicle_step_ns_ = 50000000;
   ros::Subscriber usv_sub_, uuv_sub_, ping_sub_;
@@ -188,7 +192,7 @@ class SurveyRangeChannelRos {
   ros::ServiceClient uuv_fix_;
   ros::WallTimer wall_timer_;
   nav_msgs::OdometryConstPtr usv_, uuv_;
-  std::deque<tracking_planner::RangeDelivery> pending_;  // deliver times are increasing (fixed latency)
+  std::deque<vehicle_sims::RangeDelivery> pending_;  // deliver times are increasing (fixed latency)
   unsigned long dropped_ = 0;
 };
 

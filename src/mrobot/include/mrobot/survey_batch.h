@@ -13,7 +13,7 @@
 #include "mrobot/survey_mission.h"
 #include "mrobot/world_model.h"
 #include "vehicle_sims/target_renderer.h"
-#include <tracking_planner/survey_range_channel.h>
+#include <vehicle_sims/survey_range_channel.h>
 
 namespace tracking_planner {
 struct VehicleConfig;
@@ -40,8 +40,8 @@ struct BatchConfig {
   double camera_period_s = 0.5;  ///< [s] image period
   double max_time_s = 3600.0;    ///< [s] give up after this (mission not complete)
   std::uint64_t seed = 1;
-  tracking_planner::SurveyRangeChannelConfig channel;  ///< CNA ranging as the world delivers it
-  double series_period_s = 10.0;                       ///< [s] UUV error time series sampling
+  vehicle_sims::SurveyRangeChannelConfig channel;  ///< CNA ranging as the world delivers it
+  double series_period_s = 10.0;                   ///< [s] UUV error time series sampling
   /** @throws std::invalid_argument naming the bad field (NaN pose, speed <= 0, ...). */
   void validate() const;
 };

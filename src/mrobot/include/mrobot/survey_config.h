@@ -35,5 +35,5 @@ BatchConfig loadBatchConfig(const std::string& config_dir, const std::string& ta
  * range_sigma_m to the top-level range_sigma_m). Same keys in the batch and in
  * survey_range_channel_node. @throws std::invalid_argument naming the bad field.
  */
-tracking_planner::SurveyRangeChannelConfig loadRangeChannelConfig(const ParamSource& p, const SurveyMissionConfig& m);
+vehicle_sims::SurveyRangeChannelConfig loadRangeChannelConfig(const ParamSource& p, const SurveyMissionConfig& m);
 }  // namespace mrobot

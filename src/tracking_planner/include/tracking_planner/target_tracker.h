@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "tracking_planner/acoustic_channel.h"
+#include "tracking_planner/world_acoustics.h"
 #include "tracking_planner/particle_filter.h"
 #include "tracking_planner/trilateration.h"
 #include "tracking_planner/trial_world.h"

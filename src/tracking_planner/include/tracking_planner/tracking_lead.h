@@ -37,8 +37,7 @@
 #include <string>
 #include <vector>
 
-#include "tracking_planner/acoustic_channel.h"
-#include "tracking_planner/detection_model.h"
+#include "tracking_planner/world_acoustics.h"
 #include "tracking_planner/policy.h"
 #include "tracking_planner/target_tracker.h"
 #include "tracking_planner/trial_config.h"

@@ -33,7 +33,7 @@
 #include <random>
 #include <vector>
 
-#include "tracking_planner/acoustic_channel.h"
+#include "tracking_planner/world_acoustics.h"
 #include "tracking_planner/pcrlb.h"
 #include "tracking_planner/policy.h"
 #include "tracking_planner/target_tracker.h"

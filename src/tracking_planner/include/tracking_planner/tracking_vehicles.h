@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "tracking_planner/acoustic_channel.h"
+#include "tracking_planner/world_acoustics.h"
 #include "tracking_planner/trial_config.h"
 #include "vehicle_sims/config.h"
 #include "vehicle_sims/types.h"

@@ -15,9 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "tracking_planner/acoustic_channel.h"
+#include "tracking_planner/world_acoustics.h"
 #include "tracking_planner/config_paths.h"  // defaultConfigDir(): the shipped trials
-#include "tracking_planner/acoustics.h"
 #include "tracking_planner/pcrlb.h"
 #include "tracking_planner/target_tracker.h"
 #include "tracking_planner/trial_world.h"

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "tracking_planner/acoustic_channel.h"
+#include "tracking_planner/world_acoustics.h"
 
 namespace tracking_planner {
 

@@ -1,12 +1,36 @@
-// The survey's CNA range channel: ideal and acoustic (sonar equation + ROC) delivery.
+// The world's acoustics with the project's detection model: the information-optimal operating
+// point, and the survey's CNA range channel (ideal and acoustic: sonar equation + ROC) on it.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "tracking_planner/survey_range_channel.h"
+#include <stdexcept>
 
-using tracking_planner::SurveyRangeChannel;
-using tracking_planner::SurveyRangeChannelConfig;
+#include "tracking_planner/world_acoustics.h"
+#include "vehicle_sims/survey_range_channel.h"
+
+using tracking_planner::DetectionOperatingPoint;
+using tracking_planner::makeInformationOptimalDetectionModel;
+using vehicle_sims::SurveyRangeChannel;
+using vehicle_sims::SurveyRangeChannelConfig;
+
+TEST(DetectionModel, OperatingPointFromInformationMeasure) {
+  auto m = makeInformationOptimalDetectionModel(4, 0.5);
+  // Thesis notes (chapter 4): SNR 3 (linear) -> P_F* = 0.0709.
+  const DetectionOperatingPoint p3 = m->operatingPoint(10.0 * std::log10(3.0));
+  EXPECT_NEAR(p3.p_f, 0.0709, 0.003);
+  EXPECT_GT(p3.p_d, p3.p_f);
+  // P_D increases with SNR, and tends to 1 at high SNR.
+  double prev = 0.0;
+  for (double db = -20.0; db <= 40.0; db += 1.0) {
+    const DetectionOperatingPoint p = m->operatingPoint(db);
+    EXPECT_GE(p.p_d, prev - 1e-6) << db;
+    EXPECT_GE(p.p_d, p.p_f - 1e-9);
+    prev = p.p_d;
+  }
+  EXPECT_GT(m->operatingPoint(30.0).p_d, 0.99);
+  EXPECT_THROW(makeInformationOptimalDetectionModel(4, 1.5), std::invalid_argument);
+}
 
 TEST(SurveyRangeChannel, IdealDeliversWithinRangeAtOnce) {
   SurveyRangeChannelConfig c;
@@ -33,7 +57,8 @@ TEST(SurveyRangeChannel, AcousticDropsAndDelays) {
   c.modem_latency_s = 1.0;
   c.acoustics.power_w = 0.001;
   c.acoustics.noise_level_db = 85.0;
-  SurveyRangeChannel ch(c, 9);
+  EXPECT_THROW(SurveyRangeChannel(c, 9), std::invalid_argument);  // "acoustic" needs a detection model
+  SurveyRangeChannel ch(c, 9, makeInformationOptimalDetectionModel());
   double prev = 1.0;
   for (double r = 10.0; r <= 1000.0; r += 10.0) {  // monotone in range
     const double p = ch.deliveryProbability(r);

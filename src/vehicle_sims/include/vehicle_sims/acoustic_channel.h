@@ -13,10 +13,10 @@
 #include <memory>
 #include <random>
 
-#include "tracking_planner/acoustics.h"
-#include "tracking_planner/detection_model.h"
+#include "vehicle_sims/acoustics.h"
+#include "vehicle_sims/detection_model.h"
 
-namespace tracking_planner {
+namespace vehicle_sims {
 
 struct ChannelConfig {
   double sound_speed_mps = 1500.0;     ///< c [m/s]
@@ -88,4 +88,4 @@ class AcousticChannel {
   std::shared_ptr<const DetectionModel> detection_;
 };
 
-}  // namespace tracking_planner
+}  // namespace vehicle_sims

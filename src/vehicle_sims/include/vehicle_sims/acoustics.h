@@ -13,7 +13,7 @@
 #include <limits>
 #include <string>
 
-namespace tracking_planner {
+namespace vehicle_sims {
 
 /** Geometric spreading law used in the transmission loss. */
 enum class Spreading {
@@ -144,4 +144,4 @@ double aspectAngleRad(double target_x, double target_y, double target_heading_ra
 /** dB -> linear power ratio. */
 inline double dbToLinear(double db) { return std::pow(10.0, db / 10.0); }
 
-}  // namespace tracking_planner
+}  // namespace vehicle_sims

@@ -1,11 +1,12 @@
-#include "tracking_planner/survey_range_channel.h"
+#include "vehicle_sims/survey_range_channel.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
-namespace tracking_planner {
+namespace vehicle_sims {
 
 void SurveyRangeChannelConfig::validate() const {
   auto bad = [](const std::string& f, double v) {
@@ -26,12 +27,14 @@ void SurveyRangeChannelConfig::validate() const {
   if (model == "acoustic") acoustics.validate();
 }
 
-SurveyRangeChannel::SurveyRangeChannel(const SurveyRangeChannelConfig& cfg, std::uint64_t seed)
+SurveyRangeChannel::SurveyRangeChannel(const SurveyRangeChannelConfig& cfg, std::uint64_t seed,
+                                       std::shared_ptr<const DetectionModel> detection)
     : cfg_(cfg), rng_(seed) {
   cfg_.validate();
   if (cfg_.model == "acoustic") {
-    acoustics_ = std::make_unique<tracking_planner::AcousticModel>(cfg_.acoustics);
-    detection_ = tracking_planner::makeInformationOptimalDetectionModel();
+    if (!detection) throw std::invalid_argument("range_channel.model 'acoustic' needs a detection model");
+    acoustics_ = std::make_unique<AcousticModel>(cfg_.acoustics);
+    detection_ = std::move(detection);
   }
 }
 
@@ -61,4 +64,4 @@ std::optional<RangeDelivery> SurveyRangeChannel::ping(double t, const Eigen::Vec
   return out;
 }
 
-}  // namespace tracking_planner
+}  // namespace vehicle_sims

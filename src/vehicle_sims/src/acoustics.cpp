@@ -1,4 +1,4 @@
-#include "tracking_planner/acoustics.h"
+#include "vehicle_sims/acoustics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include "vehicle_sims/angles.h"
 
-namespace tracking_planner {
+namespace vehicle_sims {
 namespace {
 
 using vehicle_sims::kPi;
@@ -129,9 +129,9 @@ AcousticModel::AcousticModel(const AcousticConfig& config) : config_(config) {
       ainslieMcColm(config_.frequency_khz, config_.temperature_c, config_.salinity_ppt, config_.ph, config_.depth_m);
   alpha_db_per_km_ =
       std::isnan(config_.absorption_override_db_per_km) ? absorption_.total() : config_.absorption_override_db_per_km;
-  sl_db_ = tracking_planner::sourceLevelDb(config_.power_w);
+  sl_db_ = vehicle_sims::sourceLevelDb(config_.power_w);
   if (!std::isnan(config_.target.broadside_ts_db)) {
-    ts_offset_db_ = config_.target.broadside_ts_db - tracking_planner::targetStrengthDb(config_.target, kPi / 2.0);
+    ts_offset_db_ = config_.target.broadside_ts_db - vehicle_sims::targetStrengthDb(config_.target, kPi / 2.0);
   }
 }
 
@@ -156,7 +156,7 @@ double AcousticModel::transmissionLossDb(double range_m) const {
 }
 
 double AcousticModel::targetStrengthDb(double aspect_rad) const {
-  return tracking_planner::targetStrengthDb(config_.target, aspect_rad) + ts_offset_db_;
+  return vehicle_sims::targetStrengthDb(config_.target, aspect_rad) + ts_offset_db_;
 }
 
 double AcousticModel::activeSnrDb(double range_m, double aspect_rad) const {
@@ -177,4 +177,4 @@ double aspectAngleRad(double target_x, double target_y, double target_heading_ra
   return std::abs(d);
 }
 
-}  // namespace tracking_planner
+}  // namespace vehicle_sims

@@ -1,11 +1,11 @@
-#include "tracking_planner/acoustic_channel.h"
+#include "vehicle_sims/acoustic_channel.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-namespace tracking_planner {
+namespace vehicle_sims {
 
 void ChannelConfig::validate() const {
   if (!(sound_speed_mps > 0.0)) throw std::invalid_argument("channel: sound_speed_mps must be > 0");
@@ -81,4 +81,4 @@ PingOutcome AcousticChannel::ping(int source, const Eigen::Vector2d& source_posi
   return o;
 }
 
-}  // namespace tracking_planner
+}  // namespace vehicle_sims

@@ -6,15 +6,16 @@
  * Thesis Sec. 5.2.1: "The detection outcome is determined by applying the probabilities P_D
  * and P_F from the optimization process of Eq. 4.30", i.e. the information-optimal point of
  * the ROC (Eq. 4.4) of the chapter-4 search channel, evaluated at the linear SNR of the ping.
- * The ROC/information measure itself lives in search_planner; this header is the small
- * interface tracking_planner consumes, so the sonar simulation does not depend on how the
- * operating point is computed.
+ * The ROC/information measure and its optimiser live in search_planner (the project's model is
+ * tracking_planner::makeInformationOptimalDetectionModel, world_acoustics.h); this header is
+ * the small interface the world's channels take, so the sonar simulation does not depend on
+ * how the operating point is computed.
  */
 
 #include <memory>
 #include <vector>
 
-namespace tracking_planner {
+namespace vehicle_sims {
 
 /** Detector operating point. */
 struct DetectionOperatingPoint {
@@ -47,12 +48,4 @@ class TabulatedDetectionModel : public DetectionModel {
   std::vector<DetectionOperatingPoint> table_;
 };
 
-/**
- * The project's default model: search_planner's information-optimal ROC operating point
- * (chi-squared ROC with `dof` degrees of freedom, prior probability `prior` that a target is
- * present), tabulated. See detection_model.cpp for the binding.
- * @throws std::invalid_argument for dof <= 0 or a prior outside (0, 1).
- */
-std::shared_ptr<const DetectionModel> makeInformationOptimalDetectionModel(int dof = 4, double prior = 0.5);
-
-}  // namespace tracking_planner
+}  // namespace vehicle_sims

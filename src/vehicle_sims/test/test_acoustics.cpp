@@ -4,11 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "tracking_planner/acoustics.h"
-#include "tracking_planner/detection_model.h"
+#include "vehicle_sims/acoustics.h"
 #include "vehicle_sims/angles.h"
 
-using namespace tracking_planner;
+using namespace vehicle_sims;
 
 namespace {
 using vehicle_sims::kPi;
@@ -133,22 +132,4 @@ TEST(Acoustics, BadParametersAreNamed) {
     EXPECT_NE(std::string(e.what()).find("frequency_khz"), std::string::npos);
   }
   EXPECT_THROW(spreadingFromString("conical"), std::invalid_argument);
-}
-
-TEST(DetectionModel, OperatingPointFromInformationMeasure) {
-  auto m = makeInformationOptimalDetectionModel(4, 0.5);
-  // Thesis notes (chapter 4): SNR 3 (linear) -> P_F* = 0.0709.
-  const DetectionOperatingPoint p3 = m->operatingPoint(10.0 * std::log10(3.0));
-  EXPECT_NEAR(p3.p_f, 0.0709, 0.003);
-  EXPECT_GT(p3.p_d, p3.p_f);
-  // P_D increases with SNR, and tends to 1 at high SNR.
-  double prev = 0.0;
-  for (double db = -20.0; db <= 40.0; db += 1.0) {
-    const DetectionOperatingPoint p = m->operatingPoint(db);
-    EXPECT_GE(p.p_d, prev - 1e-6) << db;
-    EXPECT_GE(p.p_d, p.p_f - 1e-9);
-    prev = p.p_d;
-  }
-  EXPECT_GT(m->operatingPoint(30.0).p_d, 0.99);
-  EXPECT_THROW(makeInformationOptimalDetectionModel(4, 1.5), std::invalid_argument);
 }

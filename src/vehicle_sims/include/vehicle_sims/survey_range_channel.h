@@ -4,9 +4,9 @@
  * The acoustic link of the survey's CNA ranging (USV modem -> UUV modem), as the world sees
  * it: it reads both vehicles' true positions, decides whether the ping gets through and when
  * the range reaches the UUV. "ideal": every ping within the acoustic range arrives at once;
- * "acoustic": the tracking channel's physics (tracking_planner: one-way SNR by the sonar
- * equation, thesis Eq. 5.4, the ROC detection probability at that SNR, travel time at the
- * sound speed plus a fixed modem latency). ROS-free: used by the lockstep survey batch and by
+ * "acoustic": the tracking channel's physics (one-way SNR by the sonar equation, thesis
+ * Eq. 5.4, the detection model's P_D at that SNR, travel time at the sound speed plus a fixed
+ * modem latency). ROS-free: used by the lockstep survey batch and by
  * survey_range_channel_node, so both harnesses draw the same dropouts and delays.
  */
 #include <memory>
@@ -16,19 +16,19 @@
 
 #include <Eigen/Core>
 
-#include <tracking_planner/acoustics.h>
-#include <tracking_planner/detection_model.h>
+#include <vehicle_sims/acoustics.h>
+#include <vehicle_sims/detection_model.h>
 
-namespace tracking_planner {
+namespace vehicle_sims {
 
 struct SurveyRangeChannelConfig {
-  std::string model = "ideal";                 ///< "ideal" | "acoustic"
-  double acoustic_range_m = 100.0;             ///< [m] no range beyond this slant range (both models)
-  double range_sigma_m = 0.05;                 ///< [m] 1-sigma Gaussian range noise
-  double sound_speed_mps = 1500.0;             ///< [m/s] "acoustic": travel time d / c
-  double modem_latency_s = 0.0;                ///< [s] "acoustic": decode/packet latency after arrival
-  double comm_snr_threshold_db = 0.0;          ///< [dB] "acoustic": one-way SNR (Eq. 5.4) must exceed this
-  tracking_planner::AcousticConfig acoustics;  ///< "acoustic": sonar-equation environment
+  std::string model = "ideal";         ///< "ideal" | "acoustic"
+  double acoustic_range_m = 100.0;     ///< [m] no range beyond this slant range (both models)
+  double range_sigma_m = 0.05;         ///< [m] 1-sigma Gaussian range noise
+  double sound_speed_mps = 1500.0;     ///< [m/s] "acoustic": travel time d / c
+  double modem_latency_s = 0.0;        ///< [s] "acoustic": decode/packet latency after arrival
+  double comm_snr_threshold_db = 0.0;  ///< [dB] "acoustic": one-way SNR (Eq. 5.4) must exceed this
+  AcousticConfig acoustics;            ///< "acoustic": sonar-equation environment
   /** @throws std::invalid_argument naming the bad field. */
   void validate() const;
 };
@@ -44,8 +44,13 @@ struct RangeDelivery {
 
 class SurveyRangeChannel {
  public:
-  /** @throws std::invalid_argument on a bad config. */
-  SurveyRangeChannel(const SurveyRangeChannelConfig& cfg, std::uint64_t seed);
+  /**
+   * `detection`: the detector's operating point at a ping's SNR (the project's is
+   * tracking_planner::makeInformationOptimalDetectionModel()); used by "acoustic" only.
+   * @throws std::invalid_argument on a bad config, or a null `detection` for "acoustic".
+   */
+  SurveyRangeChannel(const SurveyRangeChannelConfig& cfg, std::uint64_t seed,
+                     std::shared_ptr<const DetectionModel> detection = nullptr);
   /**
    * One ping at t_s from the true source to the true receiver [m]. nullopt: dropped (out of
    * range, below the SNR threshold, or not detected with probability 1 - P_D).
@@ -58,9 +63,9 @@ class SurveyRangeChannel {
 
  private:
   SurveyRangeChannelConfig cfg_;
-  std::unique_ptr<tracking_planner::AcousticModel> acoustics_;
-  std::shared_ptr<const tracking_planner::DetectionModel> detection_;
+  std::unique_ptr<AcousticModel> acoustics_;
+  std::shared_ptr<const DetectionModel> detection_;
   std::mt19937_64 rng_;
 };
 
-}  // namespace tracking_planner
+}  // namespace vehicle_sims
