@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """Assembles docs/thesis-fidelity.md from docs/fidelity/*.md: 00-overview.md first, then one
 page per package in the layering's order (mrobot, search_planner, tracking_planner,
-vehicle_sims), shifting each page's headings down one level."""
+vehicle_sims, world_sims), shifting each page's headings down one level."""
 import os
 import re
 
-ORDER = ["00-overview.md", "mrobot.md", "search_planner.md", "tracking_planner.md", "vehicle_sims.md"]
+ORDER = ["00-overview.md", "mrobot.md", "search_planner.md", "tracking_planner.md", "vehicle_sims.md", "world_sims.md"]
 
 
 def main():

@@ -2,11 +2,11 @@
 <package format="3">
   <name>tracking_planner</name>
   <version>0.1.0</version>
-  <description>Thesis ch. 5: 3-UUV / LBL tracking of an evasive target. ROS-free core (sonar
+  <description>Thesis ch. 5: 3-UUV / LBL tracking of an evasive target. ROS-free core (the
     particle filter, trilateration, PCRLB, TrackingMission engine, trial configuration, the
     information-optimal detection model over vehicle_sims' acoustics) and the tracking_trials
-    batch runner. The
-    collaborative Q-learning planner plugs into the UuvMotionPolicy interface.</description>
+    batch runner. The collaborative Q-learning planner plugs into the UuvMotionPolicy
+    interface.</description>
   <maintainer email="mrobot@example.org">mrobot developers</maintainer>
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>

@@ -10,7 +10,7 @@ import unittest
 import unittest_junit
 
 WS = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-PACKAGES = ["mrobot", "mrobot_msgs", "search_planner", "tracking_planner", "vehicle_sims"]
+PACKAGES = ["mrobot", "mrobot_msgs", "search_planner", "tracking_planner", "vehicle_sims", "world_sims"]
 # an issue number, a tracker reference, or words about who wrote a piece
 PROCESS_WORDS = re.compile(r"\bissue\s*#?\s*\d+|\bissues?/\d+|\bhelper (session|agent)s?\b|\bother helper\b|"
                            r"\bsubagent", re.I)

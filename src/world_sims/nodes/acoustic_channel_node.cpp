@@ -11,10 +11,9 @@ int main(int argc, char** argv) {
   vehicle_sims::watchMaster();    // a restarted master: this node registers again
   ros::init(argc, argv, "acoustic_channel_node");
   ros::NodeHandle nh, pnh("~");
-  std::unique_ptr<tracking_planner::AcousticChannelNode> node;
+  std::unique_ptr<world_sims::AcousticChannelNode> node;
   try {
-    node =
-        std::make_unique<tracking_planner::AcousticChannelNode>(nh, pnh, tracking_planner::loadChannelNodeConfig(pnh));
+    node = std::make_unique<world_sims::AcousticChannelNode>(nh, pnh, world_sims::loadChannelNodeConfig(pnh));
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("acoustic_channel_node: bad configuration: " << e.what());
     ros::requestShutdown();

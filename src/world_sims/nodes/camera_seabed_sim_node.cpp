@@ -14,9 +14,9 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "camera_seabed_sim_node");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
-  std::unique_ptr<search_planner::CameraSeabedSim> node;
+  std::unique_ptr<world_sims::CameraSeabedSim> node;
   try {
-    node = std::make_unique<search_planner::CameraSeabedSim>(nh, pnh);
+    node = std::make_unique<world_sims::CameraSeabedSim>(nh, pnh);
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("camera_seabed_sim_node: bad configuration: " << e.what());
     ros::requestShutdown();

@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "search_sensor_node");
   ros::NodeHandle nh, pnh("~");
   try {
-    search_planner::SearchSensorNode node(nh, pnh);
+    world_sims::SearchSensorNode node(nh, pnh);
     ros::spin();
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("search_sensor_node: " << e.what());

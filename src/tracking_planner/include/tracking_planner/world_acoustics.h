@@ -19,8 +19,8 @@ namespace tracking_planner {
 using vehicle_sims::AcousticChannel;
 using vehicle_sims::AcousticConfig;
 using vehicle_sims::AcousticModel;
-using vehicle_sims::AspectModel;
 using vehicle_sims::aspectAngleRad;
+using vehicle_sims::AspectModel;
 using vehicle_sims::aspectModelFromString;
 using vehicle_sims::ChannelConfig;
 using vehicle_sims::DetectionModel;

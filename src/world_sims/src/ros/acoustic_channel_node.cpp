@@ -11,7 +11,24 @@
 #include "tracking_planner/tracking_vehicles.h"
 #include "tracking_planner/trial_config.h"
 
-namespace tracking_planner {
+namespace world_sims {
+
+using tracking_planner::defaultConfigDir;
+using tracking_planner::deriveSeed;
+using tracking_planner::extrapolatedTruth;
+using tracking_planner::kVehicleStepS;
+using tracking_planner::loadTrials;
+using tracking_planner::makeInformationOptimalDetectionModel;
+using tracking_planner::SeedStream;
+using tracking_planner::Solution;
+using tracking_planner::solutionFromString;
+using tracking_planner::TrackingMissionConfig;
+using vehicle_sims::aspectModelFromString;
+using vehicle_sims::PingOutcome;
+using vehicle_sims::spreadingFromString;
+using vehicle_sims::TargetTruth;
+using vehicle_sims::toString;
+
 namespace {
 
 template <typename T>
@@ -269,4 +286,4 @@ void AcousticChannelNode::pingAt(double now) {
 
 void AcousticChannelNode::onDeliver(const ros::TimerEvent&) { deliverUpTo(ros::Time::now().toSec()); }
 
-}  // namespace tracking_planner
+}  // namespace world_sims

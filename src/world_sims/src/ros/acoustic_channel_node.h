@@ -15,7 +15,11 @@
 
 #include "tracking_planner/world_acoustics.h"
 
-namespace tracking_planner {
+namespace world_sims {
+
+using vehicle_sims::AcousticChannel;
+using vehicle_sims::AcousticConfig;
+using vehicle_sims::ChannelConfig;
 
 /** Config of the node, loaded from the private namespace (see loadChannelNodeConfig). */
 struct ChannelNodeConfig {
@@ -90,4 +94,4 @@ class AcousticChannelNode {
   std::multimap<double, mrobot_msgs::RangeMeasurement> pending_;  // by delivery time
 };
 
-}  // namespace tracking_planner
+}  // namespace world_sims

@@ -11,7 +11,7 @@
 
 namespace sp = search_planner;
 
-namespace search_planner {
+namespace world_sims {
 
 // Flat parameter reads (grid, targets, camera) and then the topics: long, not complex.
 CameraSeabedSim::CameraSeabedSim(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh) {
@@ -129,4 +129,4 @@ sensor_msgs::CameraInfo CameraSeabedSim::cameraInfo(const std_msgs::Header& head
   return info;
 }
 
-}  // namespace search_planner
+}  // namespace world_sims

@@ -36,7 +36,7 @@
 #include "search_planner/camera_sensor.h"
 #include "search_planner/search_grid.h"
 
-namespace search_planner {
+namespace world_sims {
 
 /** A look taken at a waypoint, rendered on the next timer tick. */
 struct PendingLook {
@@ -57,12 +57,12 @@ class CameraSeabedSim {
 
   ros::NodeHandle nh_;
   std::string vehicle_;
-  std::unique_ptr<SearchGrid> grid_;
-  CameraConfig camera_;
-  std::unique_ptr<CameraSensor> sensor_;
+  std::unique_ptr<search_planner::SearchGrid> grid_;
+  search_planner::CameraConfig camera_;
+  std::unique_ptr<search_planner::CameraSensor> sensor_;
   std::vector<std::uint8_t> occupied_;
   std::uint64_t seed_ = 1;
-  WaypointLookTrigger trigger_;
+  search_planner::WaypointLookTrigger trigger_;
   std::deque<PendingLook> pending_;
   std::map<std::uint32_t, std::uint32_t> passes_;
   image_transport::CameraPublisher camera_pub_;
@@ -70,4 +70,4 @@ class CameraSeabedSim {
   ros::Timer timer_;
 };
 
-}  // namespace search_planner
+}  // namespace world_sims

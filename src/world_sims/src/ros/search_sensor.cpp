@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace search_planner {
+namespace world_sims {
 SearchSensorNode::SearchSensorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   pnh.param<std::string>("uuv", uuv_, "uuv1");
   pnh.param<std::string>("frame_id", frame_id_, "map");
@@ -18,17 +18,18 @@ SearchSensorNode::SearchSensorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   if (seed < 0) throw std::invalid_argument("~seed: must be >= 0");
   std::string config_file;
   pnh.param<std::string>("config", config_file, "");
-  config_ = config_file.empty() ? MissionConfig() : loadMissionConfig(config_file);
+  config_ = config_file.empty() ? search_planner::MissionConfig() : search_planner::loadMissionConfig(config_file);
   std::string overlay_file;  // a second file laid over ~config (e.g. a smaller test grid)
   pnh.param<std::string>("overlay", overlay_file, "");
-  if (!overlay_file.empty()) config_ = loadMissionConfig(overlay_file, config_);
+  if (!overlay_file.empty()) config_ = search_planner::loadMissionConfig(overlay_file, config_);
   pnh.param<std::string>("env", config_.env, config_.env);
   pnh.param("target_prior", config_.target_prior, config_.target_prior);
-  validate(config_);
-  grid_ = std::make_unique<SearchGrid>(makeSearchGrid(config_.env, config_.grid));
+  search_planner::validate(config_);
+  grid_ = std::make_unique<search_planner::SearchGrid>(search_planner::makeSearchGrid(config_.env, config_.grid));
   const std::uint64_t s = static_cast<std::uint64_t>(seed);
-  sensor_ = std::make_unique<RocSensor>(*grid_, placeTargets(grid_->cellCount(), s, config_.target_prior), s,
-                                        config_.payout.nu, config_.target_prior);
+  sensor_ = std::make_unique<search_planner::RocSensor>(
+      *grid_, search_planner::placeTargets(grid_->cellCount(), s, config_.target_prior), s, config_.payout.nu,
+      config_.target_prior);
   // relative names (remap to rename); the world's sensor looks from the vehicle's true pose
   det_pub_ = nh.advertise<mrobot_msgs::CellDetection>("search/detections", 100);
   truth_pub_ = nh.advertise<visualization_msgs::MarkerArray>("search/truth", 1, true);
@@ -110,7 +111,7 @@ void SearchSensorNode::onReached(const mrobot_msgs::Waypoint::ConstPtr& msg) {
 void SearchSensorNode::takeLooks(std::size_t last, const ros::Time& stamp) {
   while (next_ <= last && next_ < cells_.size()) {
     const int cell = cells_[next_++];
-    const Look l = sensor_->look(cell);
+    const search_planner::Look l = sensor_->look(cell);
     mrobot_msgs::CellDetection out;
     out.header.stamp = stamp;
     out.header.frame_id = frame_id_;
@@ -152,4 +153,4 @@ void SearchSensorNode::publishTruth() {
   truth_pub_.publish(arr);
 }
 
-}  // namespace search_planner
+}  // namespace world_sims

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace search_planner {
+namespace world_sims {
 /**
  * Parameters (private namespace):
  *  ~uuv (string, "uuv1")            vehicle whose odom/waypoints are used
@@ -43,9 +43,9 @@ class SearchSensorNode {
   std::string uuv_;
   std::string frame_id_;
   double default_radius_m_ = 5.0;
-  MissionConfig config_;
-  std::unique_ptr<SearchGrid> grid_;
-  std::unique_ptr<RocSensor> sensor_;
+  search_planner::MissionConfig config_;
+  std::unique_ptr<search_planner::SearchGrid> grid_;
+  std::unique_ptr<search_planner::RocSensor> sensor_;
   mrobot_msgs::WaypointList list_;
   std::vector<int> cells_;
   std::size_t next_ = 0;
@@ -53,4 +53,4 @@ class SearchSensorNode {
   ros::Publisher det_pub_, truth_pub_;
 };
 
-}  // namespace search_planner
+}  // namespace world_sims
