@@ -87,7 +87,7 @@
   </node>
 
   <!-- Stands in for the world: reads the true USV/UUV poses, answers mrobot's pings with the
-       ranges the UUV receives (tracking_planner::SurveyRangeChannel, same code as the batch). -->
+       ranges the UUV receives (vehicle_sims::SurveyRangeChannel, same code as the batch). -->
   <node pkg="world_sims" type="survey_range_channel_node" name="survey_range_channel">
     <rosparam file="$(arg cfg)/mission.yaml" command="load"/>
     <rosparam file="$(arg cfg)/target_$(arg target).yaml" command="load"/>

@@ -165,7 +165,7 @@ def main():
         out.append(f"Wall time of the study: {a.wall_time}.\n")
     out.append("\nLockstep and ROS-free: the same `SurveyMission` engine as `mrobot_node`, the vehicle_sims models, "
                "the simulated nadir camera + OpenCV footprint, and the CNA ranging through "
-               "`tracking_planner::SurveyRangeChannel` (the code `survey_range_channel_node` runs under ROS). mrobot "
+               "`vehicle_sims::SurveyRangeChannel` (the code `survey_range_channel_node` runs under ROS). mrobot "
                "sees only the vehicles' reported (estimated) poses and the ranges the UUV receives.\n")
     out.append("\n**Scenarios.** `tank`: the thesis's Aquatron conditions (15 m tank, 2.4 m barge, ideal channel). "
                "`open_water` (config/survey/target_coaster.yaml): a 50 m x 10 m coaster at anchor, UUV hull survey "
