@@ -45,33 +45,32 @@ set(TP_CORE_SOURCES
   src/target_tracker.cpp
   src/pcrlb.cpp
   src/trial_config.cpp
-  src/policy_factory.cpp
+  src/planners.cpp
   src/tracking_lead.cpp
   src/tracking_vehicles.cpp
   src/tracking_mission.cpp
 )
 
 # --- planner ---
-# Look-ahead payout maps, goal selection, Algorithm 3 Q-learning, TrackingPlanner facade
+# Look-ahead payout maps, goal selection, Algorithm 3 Q-learning, the collaborative Q-learning planner
 # (docs/fidelity/tracking_planner.md, "Collaborative 3-UUV planner"). This section runs before add_library, so the
 # sources are appended to the core list; the test/bench targets may name
 # ${PROJECT_NAME}_core before it is defined (CMake resolves link targets at generate time).
-#catkin_lint: ignore_once literal_project_name  (src/tracking_planner.cpp, a source file's name)
 list(APPEND TP_CORE_SOURCES
   src/lookahead.cpp
   src/goal_selection.cpp
   src/multi_qlearning.cpp
-  src/tracking_planner.cpp
-  src/multi_qlearning_policy.cpp
+  src/collaborative_qlearning_planner.cpp
 )
 if(CATKIN_ENABLE_TESTING)
-  foreach(t test_lookahead test_goal_selection test_multi_qlearning test_${PROJECT_NAME} test_multi_qlearning_policy)
+  foreach(t test_lookahead test_goal_selection test_multi_qlearning test_collaborative_qlearning_steps
+           test_collaborative_qlearning_planner)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_compile_options(${t} PRIVATE ${TP_WARN})
     target_link_libraries(${t} ${PROJECT_NAME}_core ${PROJECT_NAME}_paths gtest_main)
   endforeach()
-  # test_${PROJECT_NAME} also checks the planner with the real sonar equation and Eq. 4.24 payout.
-  target_compile_definitions(test_${PROJECT_NAME} PRIVATE TRACKING_PLANNER_TEST_REAL_MODELS)
+  # test_collaborative_qlearning_steps also checks the planner with the real sonar equation and Eq. 4.24 payout.
+  target_compile_definitions(test_collaborative_qlearning_steps PRIVATE TRACKING_PLANNER_TEST_REAL_MODELS)
 endif()
 if(benchmark_FOUND)
   add_executable(${PROJECT_NAME}_bench bench/tracking_planner_bench.cpp)

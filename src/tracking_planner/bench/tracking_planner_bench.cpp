@@ -6,7 +6,7 @@
 //   tracking_planner_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 
 #include "tracking_planner/acoustics.h"
-#include "tracking_planner/tracking_planner.h"
+#include "tracking_planner/collaborative_qlearning_planner.h"
 
 #include "search_planner/payout.h"
 
@@ -31,16 +31,16 @@ struct Fixture {
       return acoustic->activeSnrDb((uuv - tgt).norm(), tp::aspectAngleRad(tgt.x(), tgt.y(), heading, uuv.x(), uuv.y()));
     };
     payout = [optimizer](double s, double prior) { return optimizer->optimise(s, prior, 1).info_bits; };
-    planner = std::make_unique<tp::TrackingPlanner>(tp::TrackingPlannerConfig(), snr, payout);
-    request.time_s = 0.0;
-    request.uuv_positions_m = {{700, 700}, {700, 2700}, {2000, 2000}};  // Table 5.2 conf. 1
-    request.estimate.position_m = Eigen::Vector2d(1000.0, 1500.0);
-    request.estimate.speed_mps = 2.0 * 0.5144;
-    request.estimate.heading_rad = 9.0 * vehicle_sims::kPi / 180.0;  // T1
+    planner = std::make_unique<tp::CollaborativeQLearningPlanner>(tp::CollaborativeQLearningConfig(), payout);
+    request.t_s = 0.0;
+    request.uuv_positions = {{700, 700}, {700, 2700}, {2000, 2000}};  // Table 5.2 conf. 1
+    request.target.position = Eigen::Vector2d(1000.0, 1500.0);
+    request.target.speed_mps = 2.0 * 0.5144;
+    request.target.heading_rad = 9.0 * vehicle_sims::kPi / 180.0;  // T1
   }
   tp::SnrFunction snr;
   tp::PayoutFunction payout;
-  std::unique_ptr<tp::TrackingPlanner> planner;
+  std::unique_ptr<tp::CollaborativeQLearningPlanner> planner;
   tp::TeamPlanRequest request;
 };
 
@@ -55,7 +55,7 @@ void BM_Replan(benchmark::State& state) {
   int reached = 0;
   int episodes = 0;
   for (auto _ : state) {
-    const auto& plan = f.planner->plan(f.request, rng);
+    const auto& plan = f.planner->makePlan(f.request, {}, f.snr, rng);
     for (const auto& p : plan.paths) {
       reached += p.reached_goal_by_policy ? 1 : 0;
       episodes += p.episodes;
@@ -70,7 +70,7 @@ BENCHMARK(BM_Replan)->Unit(benchmark::kMillisecond);
 void BM_PayoutMaps(benchmark::State& state) {
   Fixture& f = fixture();
   tp::LookaheadMapper mapper(tp::LookaheadConfig(), f.snr, f.payout);
-  const auto levels = f.planner->predictLevels(f.request.estimate, 0.0);
+  const auto levels = f.planner->predictLevels(f.request.target, 0.0);
   for (auto _ : state) {
     auto maps = mapper.computeMaps(levels);
     benchmark::DoNotOptimize(maps.data());
@@ -81,16 +81,16 @@ BENCHMARK(BM_PayoutMaps)->Unit(benchmark::kMillisecond);
 void BM_QLearningThreeUuvs(benchmark::State& state) {
   Fixture& f = fixture();
   tp::LookaheadMapper mapper(tp::LookaheadConfig(), f.snr, f.payout);
-  const auto maps = mapper.computeMaps(f.planner->predictLevels(f.request.estimate, 0.0));
-  const auto sel = tp::selectGoals(maps.back(), f.request.uuv_positions_m, tp::GoalSelectionConfig());
+  const auto maps = mapper.computeMaps(f.planner->predictLevels(f.request.target, 0.0));
+  const auto sel = tp::selectGoals(maps.back(), f.request.uuv_positions, tp::GoalSelectionConfig());
   std::vector<tp::CellIndex> goals;
   for (const auto& g : sel.goals) {
     goals.push_back(g.cell);
   }
-  tp::MultiQLearningPlanner q{tp::MultiQLearningConfig()};
+  tp::MultiQLearner q{tp::MultiQLearningConfig()};
   std::mt19937_64 rng(1);
   for (auto _ : state) {
-    auto paths = q.plan(maps, f.request.uuv_positions_m, goals, rng);
+    auto paths = q.plan(maps, f.request.uuv_positions, goals, rng);
     benchmark::DoNotOptimize(paths.data());
   }
 }
@@ -99,7 +99,7 @@ BENCHMARK(BM_QLearningThreeUuvs)->Unit(benchmark::kMillisecond);
 void BM_PlannerConstruction(benchmark::State& state) {
   Fixture& f = fixture();
   for (auto _ : state) {
-    tp::TrackingPlanner p(tp::TrackingPlannerConfig(), f.snr, f.payout);  // builds the SNR -> payout table
+    tp::CollaborativeQLearningPlanner p(tp::CollaborativeQLearningConfig(), f.payout);  // builds the SNR -> payout table
     benchmark::DoNotOptimize(&p);
   }
 }
@@ -110,24 +110,24 @@ BENCHMARK(BM_PlannerConstruction)->Unit(benchmark::kMillisecond)->Iterations(3);
 // (0 = the thesis's reward exactly). Reported as counters; see the fidelity doc.
 void BM_ReachRateVsProgressReward(benchmark::State& state) {
   Fixture& f = fixture();
-  tp::TrackingPlannerConfig cfg;
+  tp::CollaborativeQLearningConfig cfg;
   cfg.qlearning.progress_reward_bits = static_cast<double>(state.range(0)) / 100.0;
-  tp::TrackingPlanner planner(cfg, f.snr, f.payout);
+  tp::CollaborativeQLearningPlanner planner(cfg, f.payout);
   int reached = 0;
   int total = 0;
   double extra_cells = 0.0;
   for (auto _ : state) {
     for (int sc = 0; sc < 8; ++sc) {
       tp::TeamPlanRequest r;
-      r.uuv_positions_m = {{700, 700}, {700, 2700}, {2000, 2000}};
+      r.uuv_positions = {{700, 700}, {700, 2700}, {2000, 2000}};
       if (sc % 2 != 0) {
-        r.uuv_positions_m = {{1500, 700}, {1500, 2700}, {5700, 3000}};  // Table 5.2 conf. 2
+        r.uuv_positions = {{1500, 700}, {1500, 2700}, {5700, 3000}};  // Table 5.2 conf. 2
       }
-      r.estimate.position_m = Eigen::Vector2d(300.0 * sc, 1500.0 + 100.0 * (sc % 3));
-      r.estimate.speed_mps = 1.0 + 0.5 * (sc % 3);
-      r.estimate.heading_rad = 0.15 * (sc - 3);
+      r.target.position = Eigen::Vector2d(300.0 * sc, 1500.0 + 100.0 * (sc % 3));
+      r.target.speed_mps = 1.0 + 0.5 * (sc % 3);
+      r.target.heading_rad = 0.15 * (sc - 3);
       std::mt19937_64 rng(static_cast<std::uint64_t>(sc));
-      const auto& p = planner.plan(r, rng);
+      const auto& p = planner.makePlan(r, {}, f.snr, rng);
       for (const auto& u : p.paths) {
         ++total;
         reached += u.reached_goal_by_policy ? 1 : 0;

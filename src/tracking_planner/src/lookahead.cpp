@@ -154,9 +154,14 @@ MapGrid makeCentredGrid(const LookaheadConfig& config, const Eigen::Vector2d& ce
 }
 
 LookaheadMapper::LookaheadMapper(const LookaheadConfig& config, SnrFunction snr, PayoutFunction payout)
-    : config_(config), snr_(std::move(snr)), payout_(std::move(payout)) {
+    : LookaheadMapper(config, std::move(payout)) {
+  require(static_cast<bool>(snr), "empty SNR function");
+  snr_ = std::move(snr);
+}
+
+LookaheadMapper::LookaheadMapper(const LookaheadConfig& config, PayoutFunction payout)
+    : config_(config), payout_(std::move(payout)) {
   config_.validate();
-  require(static_cast<bool>(snr_), "empty SNR function");
   require(static_cast<bool>(payout_), "empty payout function");
   if (config_.use_payout_table) {
     table_.emplace_back(payout_, config_.prior, config_.table_min_snr_db, config_.table_max_snr_db,
@@ -212,6 +217,13 @@ std::vector<WeightedParticle> subsample(const LookaheadLevel& l, int k) {
 }  // namespace
 
 std::vector<PayoutMap> LookaheadMapper::computeMaps(const std::vector<LookaheadLevel>& levels) const {
+  require(static_cast<bool>(snr_), "computeMaps(levels) needs a mapper built with an SNR function");
+  return computeMaps(levels, snr_);
+}
+
+std::vector<PayoutMap> LookaheadMapper::computeMaps(const std::vector<LookaheadLevel>& levels,
+                                                    const SnrFunction& snr) const {
+  require(static_cast<bool>(snr), "empty SNR function");
   require(static_cast<int>(levels.size()) == config_.num_levels,
           "levels: expected " + std::to_string(config_.num_levels) + " look-ahead levels, got " +
               std::to_string(levels.size()));
@@ -244,7 +256,7 @@ std::vector<PayoutMap> LookaheadMapper::computeMaps(const std::vector<LookaheadL
         const CellIndex c{ix, iy};
         const std::size_t k = grid.linear(c);
         const Eigen::Vector2d x = grid.cellCenter(c);
-        const double snr_db = snr_(x, l.position_m, l.heading_rad);  // Eq. 5.3
+        const double snr_db = snr(x, l.position_m, l.heading_rad);  // Eq. 5.3
         m.snr_db[k] = snr_db;
         if ((x - l.position_m).squaredNorm() < r2) {
           continue;  // stand-off constraint: zero payout (Sec. 5.1.3)
@@ -254,7 +266,7 @@ std::vector<PayoutMap> LookaheadMapper::computeMaps(const std::vector<LookaheadL
         } else {
           double sum = 0.0;
           for (const auto& p : particles) {
-            sum += payoutForSnrDb(snr_(x, p.p, p.heading));
+            sum += payoutForSnrDb(snr(x, p.p, p.heading));
           }
           m.payout_bits[k] = sum / static_cast<double>(particles.size());
         }

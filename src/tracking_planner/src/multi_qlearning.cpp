@@ -347,11 +347,11 @@ std::vector<double> geodesicDistanceToGoal(const PayoutMap& map, const CellIndex
   return d;
 }
 
-MultiQLearningPlanner::MultiQLearningPlanner(const MultiQLearningConfig& config) : config_(config) {
+MultiQLearner::MultiQLearner(const MultiQLearningConfig& config) : config_(config) {
   config_.validate();
 }
 
-std::vector<UuvPath> MultiQLearningPlanner::plan(const std::vector<PayoutMap>& maps,
+std::vector<UuvPath> MultiQLearner::plan(const std::vector<PayoutMap>& maps,
                                                  const std::vector<Eigen::Vector2d>& uuv_positions_m,
                                                  const std::vector<CellIndex>& goals, std::mt19937_64& rng) const {
   require(uuv_positions_m.size() == goals.size(), "uuv_positions_m and goals differ in size");
@@ -364,7 +364,7 @@ std::vector<UuvPath> MultiQLearningPlanner::plan(const std::vector<PayoutMap>& m
   return out;
 }
 
-UuvPath MultiQLearningPlanner::planOne(const std::vector<PayoutMap>& maps, const Eigen::Vector2d& uuv_position_m,
+UuvPath MultiQLearner::planOne(const std::vector<PayoutMap>& maps, const Eigen::Vector2d& uuv_position_m,
                                        const CellIndex& goal, std::mt19937_64& rng) const {
   checkPlanInputs(maps, uuv_position_m, goal);
   const Problem P = makeProblem(maps, uuv_position_m, goal, config_);

@@ -69,14 +69,14 @@ std::string toString(ReportVerdict v) {
 }
 
 TrackingLead::TrackingLead(const TrackingMissionConfig& config, std::uint64_t seed,
-                           std::shared_ptr<UuvMotionPolicy> policy, std::shared_ptr<const DetectionModel> detection,
+                           std::shared_ptr<TrackingPlanner> planner, std::shared_ptr<const DetectionModel> detection,
                            const LeadOptions& options)
     : config_(validated(config)),
       options_(validated(options)),
-      policy_(policy ? std::move(policy) : std::make_shared<StationaryPolicy>()),
+      planner_(planner ? std::move(planner) : std::make_shared<StationaryPlanner>()),
       sensor_model_(config_.acoustics, config_.channel, orDefault(std::move(detection), config_)),
       tracker_(config_.tracker, deriveSeed(seed, SeedStream::kTracker)),
-      policy_rng_(deriveSeed(seed, SeedStream::kPolicyRng)) {
+      planner_rng_(deriveSeed(seed, SeedStream::kPlannerRng)) {
   mobile_ = config_.solution == Solution::kUuv && config_.uuv_speed_mps > 0.0;
   duration_ = missionDuration(config_);
   active_.assign(config_.sensor_positions.size(), true);
@@ -86,7 +86,7 @@ TrackingLead::TrackingLead(const TrackingMissionConfig& config, std::uint64_t se
   // simulates (both harnesses: the sensor model belongs to the lead, not to the world).
   tracker_.setSensorModel(&sensor_model_);
   tracker_.setBoundary(&config_.boundary);  // ranges mode: the target is in the basin
-  policy_->reset(deriveSeed(seed, SeedStream::kPolicyReset));
+  planner_->reset(deriveSeed(seed, SeedStream::kPlannerReset));
 }
 
 std::vector<std::size_t> TrackingLead::activeSensors() const {
@@ -174,26 +174,26 @@ std::optional<TeamPlan> TrackingLead::plan(const std::vector<Eigen::Vector2d>& p
                                 std::to_string(positions.size()) + " and " + std::to_string(headings.size()));
   while (next_plan_ <= t_ + kEps) next_plan_ += config_.planning_period_s;
   const std::vector<std::size_t> act = activeSensors();
-  PlanningContext ctx;
-  ctx.t_s = t_;
-  ctx.target = tracker_.state();
-  ctx.filter = &tracker_.filter();
+  TeamPlanRequest request;
+  request.t_s = t_;
+  request.target = tracker_.state();
+  request.filter = &tracker_.filter();
   for (std::size_t i : act) {
     if (!positions[i].allFinite() || !std::isfinite(headings[i]))
       throw std::invalid_argument("lead: non-finite position or heading of sensor " + std::to_string(i));
-    ctx.uuv_positions.push_back(positions[i]);
-    ctx.uuv_headings_rad.push_back(headings[i]);
+    request.uuv_positions.push_back(positions[i]);
+    request.uuv_headings_rad.push_back(headings[i]);
   }
-  ctx.uuv_speed_mps = config_.uuv_speed_mps;
-  ctx.channel = &sensor_model_;
-  ctx.boundary = &config_.boundary;
-  ctx.rng = &policy_rng_;
-  std::optional<TeamPlan> p = policy_->plan(ctx);
+  request.uuv_speed_mps = config_.uuv_speed_mps;
+  request.channel = &sensor_model_;
+  request.boundary = &config_.boundary;
+  request.rng = &planner_rng_;
+  std::optional<TeamPlan> p = planner_->plan(request);
   if (!p) return std::nullopt;
   auto refuse = [this](const std::string& why) {
     ++counters_.rejected;
     ++counters_.rejected_plans;
-    throw std::invalid_argument("policy '" + policy_->name() + "' " + why);
+    throw std::invalid_argument("planner '" + planner_->name() + "' " + why);
   };
   if (p->waypoints.size() != act.size())
     refuse("returned " + std::to_string(p->waypoints.size()) + " waypoint lists for " + std::to_string(act.size()) +

@@ -24,11 +24,11 @@ constexpr double kEps = 1e-9;
 }  // namespace
 
 TrackingMission::TrackingMission(const TrackingMissionConfig& config, std::uint64_t seed,
-                                 std::shared_ptr<UuvMotionPolicy> policy,
+                                 std::shared_ptr<TrackingPlanner> planner,
                                  std::shared_ptr<const DetectionModel> detection)
     : config_(validated(config)),
       seed_(seed),
-      lead_(config_, seed, std::move(policy), orDefault(detection, config_)),
+      lead_(config_, seed, std::move(planner), orDefault(detection, config_)),
       channel_(config_.acoustics, config_.channel, orDefault(detection, config_)),
       pcrlb_(config_.pcrlb),
       channel_rng_(deriveSeed(seed, SeedStream::kChannel)) {
@@ -202,7 +202,7 @@ MissionSummary TrackingMission::summary() const {
   MissionSummary s;
   s.trial = config_.trial_id;
   s.solution = toString(config_.solution);
-  s.policy = lead_.policy().name();
+  s.planner = lead_.planner().name();
   s.seed = seed_;
   s.duration_s = t_;
   double sa = 0.0, sb = 0.0;

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "tracking_planner/policy.h"
+#include "tracking_planner/planners.h"
 #include "vehicle_sims/yaml_file.h"
 #include "vehicle_sims/angles.h"
 
@@ -91,7 +91,7 @@ void applyMission(const YAML::Node& n, TrackingMissionConfig& c, const std::stri
   get(n, "lead_index", c.lead_index, w);
   get(n, "detection_dof", c.detection_dof, w);
   get(n, "detection_prior", c.detection_prior, w);
-  get(n, "policy", c.policy, w);
+  get(n, "policy", c.planner, w);  // the planner's name; the key keeps its name
   get(n, "lost_sensor", c.lost_sensor, w);
   get(n, "lost_at_s", c.lost_at_s, w);
 }
@@ -278,7 +278,7 @@ std::string dumpMissionConfig(const TrackingMissionConfig& c) {
   d.integer("lead_index", c.lead_index);
   d.integer("detection_dof", c.detection_dof);
   d.real("detection_prior", c.detection_prior);
-  d.text("policy", c.policy);
+  d.text("policy", c.planner);
   d.integer("lost_sensor", c.lost_sensor);
   if (std::isfinite(c.lost_at_s)) d.real("lost_at_s", c.lost_at_s);  // never lost: no time (a file cannot say inf)
   d.end();
@@ -348,7 +348,7 @@ std::string dumpMissionConfig(const TrackingMissionConfig& c) {
   d.real("prior_position_sigma_m", c.pcrlb.prior_position_sigma_m);
   d.real("prior_velocity_sigma_mps", c.pcrlb.prior_velocity_sigma_mps);
   d.end();
-  // the policy's own section, as the trials file gave it (the policy validates it)
+  // the planner's own section, as the trials file gave it (the planner validates it)
   const YAML::Node planner = c.planner_yaml.empty() ? YAML::Node(YAML::NodeType::Map) : YAML::Load(c.planner_yaml);
   d.em << YAML::Key << "planner" << YAML::Value << (planner.IsMap() ? planner : YAML::Node(YAML::NodeType::Map));
   d.em << YAML::EndMap;
@@ -405,7 +405,7 @@ TrackingMissionConfig TrialSpec::forSolution(Solution s) const {
   TrackingMissionConfig c = base;
   c.solution = s;
   if (s == Solution::kLbl || !(c.uuv_speed_mps > 0.0)) {
-    c.policy = "stationary";
+    c.planner = "stationary";
     if (s == Solution::kLbl) c.uuv_speed_mps = 0.0;
   }
   return c;

@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "tracking_planner/policy.h"
+#include "tracking_planner/planners.h"
 #include "tracking_planner/tracking_mission.h"
 #include "tracking_planner/trial_config.h"
 
@@ -61,7 +61,7 @@ TEST_F(FaultTrial, Trials38And39AreTrial1InRangesModeWithAndWithoutTheLoss) {
     EXPECT_EQ(t->base.sensor_positions, t1.base.sensor_positions);
     EXPECT_DOUBLE_EQ(t->base.target_speed_mps, t1.base.target_speed_mps);
     EXPECT_DOUBLE_EQ(t->base.uuv_speed_mps, t1.base.uuv_speed_mps);
-    EXPECT_EQ(t->forSolution(Solution::kUuv).policy, "qlearning");
+    EXPECT_EQ(t->forSolution(Solution::kUuv).planner, "qlearning");
   }
   EXPECT_EQ(f.base.lost_sensor, 2);  // UUV 3
   EXPECT_DOUBLE_EQ(f.base.lost_at_s, 2000.0);
@@ -89,7 +89,7 @@ TEST_F(FaultTrial, BadLossSettingsThrowNamingTheField) {
 TEST_F(FaultTrial, LostUuvStopsMovingAndReportingTheOthersGoOnAndTheMissionCompletes) {
   const TrackingMissionConfig cfg = set_->byId(38).forSolution(Solution::kUuv);
   const double t_loss = cfg.lost_at_s;
-  TrackingMission m(cfg, 1, makePolicy(cfg.policy, cfg), det_);
+  TrackingMission m(cfg, 1, makePlanner(cfg.planner, cfg), det_);
   m.step(t_loss - 1.0);
   EXPECT_TRUE(m.sensorActive(2));
   EXPECT_EQ(m.activeSensors().size(), 3u);
@@ -148,8 +148,8 @@ TEST_F(FaultTrial, LostUuvStopsMovingAndReportingTheOthersGoOnAndTheMissionCompl
 TEST_F(FaultTrial, SameSeedSameResult) {
   TrackingMissionConfig cfg = set_->byId(38).forSolution(Solution::kUuv);
   cfg.max_duration_s = 3000.0;  // 1000 s past the loss is enough to compare
-  TrackingMission a(cfg, 7, makePolicy(cfg.policy, cfg), det_);
-  TrackingMission b(cfg, 7, makePolicy(cfg.policy, cfg), det_);
+  TrackingMission a(cfg, 7, makePlanner(cfg.planner, cfg), det_);
+  TrackingMission b(cfg, 7, makePlanner(cfg.planner, cfg), det_);
   a.run();
   // b with another step size: the event-driven engine gives the same run.
   while (!b.done()) b.step(7.0);

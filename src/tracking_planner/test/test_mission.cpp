@@ -8,7 +8,7 @@
 
 #include "tracking_planner/acoustic_channel.h"
 #include "tracking_planner/pcrlb.h"
-#include "tracking_planner/policy.h"
+#include "tracking_planner/planners.h"
 #include "tracking_planner/tracking_mission.h"
 #include "tracking_planner/trial_config.h"
 #include "tracking_planner/trial_world.h"
@@ -83,10 +83,10 @@ TEST_F(Fixture, TrialsFileDefinesTables54And55) {
       EXPECT_TRUE(t.base.boundary.contains(tgt.positionAt(s))) << "trial " << t.id << " t " << s;
     for (const auto& b : t.base.sensor_positions) EXPECT_TRUE(t.base.boundary.contains(b));
   }
-  // Solutions: LBL and the stationary-UUV reference trials use the stationary policy.
-  EXPECT_EQ(t0.forSolution(Solution::kUuv).policy, "stationary");
-  EXPECT_EQ(set_->byId(1).forSolution(Solution::kUuv).policy, "qlearning");
-  EXPECT_EQ(set_->byId(1).forSolution(Solution::kLbl).policy, "stationary");
+  // Solutions: LBL and the stationary-UUV reference trials use the stationary planner.
+  EXPECT_EQ(t0.forSolution(Solution::kUuv).planner, "stationary");
+  EXPECT_EQ(set_->byId(1).forSolution(Solution::kUuv).planner, "qlearning");
+  EXPECT_EQ(set_->byId(1).forSolution(Solution::kLbl).planner, "stationary");
   EXPECT_THROW(set_->byId(99), std::out_of_range);
 }
 
@@ -246,28 +246,28 @@ TEST_F(Fixture, LblTracksWhileInRangeAndStepSizeDoesNotMatter) {
 }
 
 namespace {
-/** Test policy: every UUV drives to a fixed point once. */
-class GoToPolicy : public UuvMotionPolicy {
+/** Test planner: every UUV drives to a fixed point once. */
+class GoToPlanner : public TrackingPlanner {
  public:
   std::string name() const override { return "goto"; }
-  std::optional<TeamPlan> plan(const PlanningContext& ctx) override {
-    EXPECT_NE(ctx.filter, nullptr);
-    EXPECT_NE(ctx.channel, nullptr);
+  std::optional<TeamPlan> plan(const TeamPlanRequest& request) override {
+    EXPECT_NE(request.filter, nullptr);
+    EXPECT_NE(request.channel, nullptr);
     if (sent_) return std::nullopt;
     sent_ = true;
     TeamPlan p;
-    for (std::size_t i = 0; i < ctx.uuv_positions.size(); ++i)
-      p.waypoints.push_back({ctx.uuv_positions[i] + Vector2d(100, 0)});
+    for (std::size_t i = 0; i < request.uuv_positions.size(); ++i)
+      p.waypoints.push_back({request.uuv_positions[i] + Vector2d(100, 0)});
     return p;
   }
   bool sent_ = false;
 };
 }  // namespace
 
-TEST_F(Fixture, PolicyMovesUuvsAtConfiguredSpeed) {
+TEST_F(Fixture, PlannerMovesUuvsAtConfiguredSpeed) {
   TrackingMissionConfig cfg = set_->byId(1).forSolution(Solution::kUuv);
   cfg.max_duration_s = 200.0;
-  auto pol = std::make_shared<GoToPolicy>();
+  auto pol = std::make_shared<GoToPlanner>();
   TrackingMission m(cfg, 1, pol, det_);
   m.step(50.0);
   // vehicle_sims' UUV model: heading east already, it accelerates at 0.2 m/s^2 to the trial's
@@ -278,8 +278,8 @@ TEST_F(Fixture, PolicyMovesUuvsAtConfiguredSpeed) {
   // It stops once the goal is inside its acceptance radius.
   EXPECT_LT((m.sensorPositions()[2] - cfg.sensor_positions[2] - Vector2d(100, 0)).norm(), cfg.waypoint_acceptance_m);
   EXPECT_GT((m.sensorPositions()[2] - cfg.sensor_positions[2]).norm(), 90.0);
-  EXPECT_THROW(makePolicy("nonsense", cfg), std::invalid_argument);
-  EXPECT_EQ(makePolicy("stationary", cfg)->name(), "stationary");
+  EXPECT_THROW(makePlanner("nonsense", cfg), std::invalid_argument);
+  EXPECT_EQ(makePlanner("stationary", cfg)->name(), "stationary");
 }
 
 TEST_F(Fixture, RangesModeWithSensorModelTracksAndStaysBounded) {

@@ -48,7 +48,7 @@ class QLearningTest : public ::testing::Test {
 }  // namespace
 
 TEST_F(QLearningTest, PolicyReachesItsGoalAvoidingTheStandoff) {
-  tp::MultiQLearningPlanner planner(qcfg_);
+  tp::MultiQLearner planner(qcfg_);
   std::mt19937_64 rng(7);
   const auto paths = planner.plan(maps_, uuvs_, goals_, rng);
   ASSERT_EQ(paths.size(), 3u);
@@ -75,7 +75,7 @@ TEST_F(QLearningTest, PolicyReachesItsGoalAvoidingTheStandoff) {
 }
 
 TEST_F(QLearningTest, SameSeedSameResult) {
-  tp::MultiQLearningPlanner planner(qcfg_);
+  tp::MultiQLearner planner(qcfg_);
   std::mt19937_64 a(123);
   std::mt19937_64 b(123);
   const auto pa = planner.plan(maps_, uuvs_, goals_, a);
@@ -87,7 +87,7 @@ TEST_F(QLearningTest, SameSeedSameResult) {
 }
 
 TEST_F(QLearningTest, OffMapStartIsClampedToNearestCell) {
-  tp::MultiQLearningPlanner planner(qcfg_);
+  tp::MultiQLearner planner(qcfg_);
   std::mt19937_64 rng(1);
   const Eigen::Vector2d far(-5000.0, 1500.0 + 17.0);
   const auto p = planner.planOne(maps_, far, goals_[0], rng);
@@ -120,7 +120,7 @@ TEST_F(QLearningTest, ThesisRewardOnlyReachesANearGoalAndFollowsLevelMaps) {
   }
   const tp::CellIndex goal{4, 4};
   maps.back().payout_bits[maps.back().grid.linear(goal)] = 0.9;
-  tp::MultiQLearningPlanner planner(cfg);
+  tp::MultiQLearner planner(cfg);
   std::mt19937_64 rng(5);
   const auto p = planner.planOne(maps, maps[0].grid.cellCenter({1, 1}), goal, rng);
   EXPECT_TRUE(p.reached_goal_by_policy);
@@ -144,11 +144,11 @@ TEST_F(QLearningTest, GeodesicDistanceIsOctileInFreeSpaceAndDetoursTheStandoff) 
 TEST_F(QLearningTest, BadInputIsRejected) {
   tp::MultiQLearningConfig bad = qcfg_;
   bad.gamma = 1.0;
-  EXPECT_THROW(tp::MultiQLearningPlanner{bad}, std::invalid_argument);
+  EXPECT_THROW(tp::MultiQLearner{bad}, std::invalid_argument);
   bad = qcfg_;
   bad.epsilon = 1.5;
-  EXPECT_THROW(tp::MultiQLearningPlanner{bad}, std::invalid_argument);
-  tp::MultiQLearningPlanner planner(qcfg_);
+  EXPECT_THROW(tp::MultiQLearner{bad}, std::invalid_argument);
+  tp::MultiQLearner planner(qcfg_);
   std::mt19937_64 rng(1);
   EXPECT_THROW(planner.plan({}, uuvs_, goals_, rng), std::invalid_argument);
   EXPECT_THROW(planner.plan(maps_, uuvs_, {goals_[0]}, rng), std::invalid_argument);

@@ -6,7 +6,7 @@
 #include <Eigen/Dense>
 #include <limits>
 
-#include "tracking_planner/policy.h"
+#include "tracking_planner/planners.h"
 #include "tracking_planner/target_tracker.h"
 #include "tracking_planner/tracking_lead.h"
 #include "tracking_planner/trial_config.h"
@@ -185,12 +185,12 @@ TEST_F(Lead, NoCycleForTheStallTimeoutIsANamedFault) {
 }
 
 namespace {
-/** A policy that returns a fixed (possibly malformed) plan. */
-class FixedPolicy : public UuvMotionPolicy {
+/** A planner that returns a fixed (possibly malformed) plan. */
+class FixedPlanner : public TrackingPlanner {
  public:
-  explicit FixedPolicy(TeamPlan p) : p_(std::move(p)) {}
+  explicit FixedPlanner(TeamPlan p) : p_(std::move(p)) {}
   std::string name() const override { return "fixed"; }
-  std::optional<TeamPlan> plan(const PlanningContext&) override { return p_; }
+  std::optional<TeamPlan> plan(const TeamPlanRequest&) override { return p_; }
   TeamPlan p_;
 };
 }  // namespace
@@ -200,17 +200,17 @@ TEST_F(Lead, MalformedPlansAreRefused) {
   const std::vector<double> headings(3, 0.0);
   TeamPlan two;
   two.waypoints = {{Vector2d(0, 0)}, {Vector2d(1, 1)}};
-  TrackingLead a(c, 1, std::make_shared<FixedPolicy>(two));
+  TrackingLead a(c, 1, std::make_shared<FixedPlanner>(two));
   EXPECT_THROW(a.plan(c.sensor_positions, headings), std::invalid_argument);
   TeamPlan nan = two;
   nan.waypoints.push_back({Vector2d(std::numeric_limits<double>::quiet_NaN(), 0.0)});
-  TrackingLead b(c, 1, std::make_shared<FixedPolicy>(nan));
+  TrackingLead b(c, 1, std::make_shared<FixedPlanner>(nan));
   EXPECT_THROW(b.plan(c.sensor_positions, headings), std::invalid_argument);
   EXPECT_EQ(b.counters().rejected_plans, 1);
   EXPECT_EQ(b.counters().rejected, 1);
   TeamPlan ok = two;
   ok.waypoints.push_back({Vector2d(5, 5)});
-  TrackingLead d(c, 1, std::make_shared<FixedPolicy>(ok));
+  TrackingLead d(c, 1, std::make_shared<FixedPlanner>(ok));
   EXPECT_TRUE(d.planDue());
   const auto p = d.plan(c.sensor_positions, headings);
   ASSERT_TRUE(p.has_value());
@@ -223,5 +223,5 @@ TEST_F(Lead, MalformedPlansAreRefused) {
 TEST_F(Lead, SeedStreamsAreDistinctAndStable) {
   EXPECT_NE(deriveSeed(1, SeedStream::kChannel), deriveSeed(1, SeedStream::kTracker));
   EXPECT_NE(deriveSeed(1, SeedStream::kChannel), deriveSeed(2, SeedStream::kChannel));
-  EXPECT_EQ(deriveSeed(7, SeedStream::kPolicyRng), deriveSeed(7, SeedStream::kPolicyRng));
+  EXPECT_EQ(deriveSeed(7, SeedStream::kPlannerRng), deriveSeed(7, SeedStream::kPlannerRng));
 }

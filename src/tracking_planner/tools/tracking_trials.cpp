@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "tracking_planner/acoustics.h"
-#include "tracking_planner/policy.h"
+#include "tracking_planner/planners.h"
 #include "tracking_planner/tracking_mission.h"
 #include "tracking_planner/trial_config.h"
 #include "vehicle_sims/cli.h"
@@ -99,7 +99,7 @@ RunResult runOne(const Run& run, const std::shared_ptr<const DetectionModel>& de
   RunResult out;
   try {
     const TrackingMissionConfig cfg = configFor(*run.trial, *run.solution);
-    TrackingMission mission(cfg, run.seed, makePolicy(cfg.policy, cfg), det);
+    TrackingMission mission(cfg, run.seed, makePlanner(cfg.planner, cfg), det);
     mission.run();
     const MissionSummary s = mission.summary();
     std::size_t tracked = 0;
@@ -114,7 +114,7 @@ RunResult runOne(const Run& run, const std::shared_ptr<const DetectionModel>& de
       << fmt(s.final_error_m) << "," << fmt(s.duration_s, 1) << "," << fmt(s.time_first_fix_s, 1) << "," << s.pings
       << "," << s.target_echoes << "," << s.false_alarms << "," << s.misses << "," << s.dropped << ","
       << s.tracker.cycles << "," << s.tracker.fixes << "," << s.tracker.degenerate << "," << s.tracker.rejected << ","
-      << s.tracker.reinits << "," << fmt(out.tracked_share, 4) << "," << s.policy << "," << toString(cfg.tracker.mode)
+      << s.tracker.reinits << "," << fmt(out.tracked_share, 4) << "," << s.planner << "," << toString(cfg.tracker.mode)
       << "," << fmt(run.trial->thesis.lbl_rmse_m, 1) << "," << fmt(run.trial->thesis.uuv_rmse_m, 1) << "\n";
     out.summary_row = r.str();
     if (keep_samples) {
@@ -296,7 +296,7 @@ int main(int argc, char** argv) {
         const TrackingMissionConfig c = configFor(*t, *s);
         try {
           c.validate();
-          makePolicy(c.policy, c);
+          makePlanner(c.planner, c);
         } catch (const std::exception& e) {
           throw std::invalid_argument("trial " + std::to_string(t->id) + " (" + s->name + "): " + e.what());
         }

@@ -21,8 +21,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "mrobot/ros/conversions.h"
-#include "tracking_planner/policy.h"
-#include "tracking_planner/tracking_planner.h"
+#include "tracking_planner/planners.h"
 #include "tracking_planner/tracking_vehicles.h"
 #include "vehicle_sims/angles.h"
 
@@ -157,7 +156,7 @@ void TrackingMissionRos::configure() {
     throw std::invalid_argument(pnh_.resolveName("lockstep") + " needs " + pnh_.resolveName("wait_for_scenario"));
 
   lead_ = std::make_unique<tracking_planner::TrackingLead>(
-      config_, seed_, tracking_planner::makePolicy(config_.policy, config_), nullptr, lead_options_);
+      config_, seed_, tracking_planner::makePlanner(config_.planner, config_), nullptr, lead_options_);
   duration_s_ = lead_->duration();
 
   connectTeam();
@@ -170,7 +169,7 @@ void TrackingMissionRos::configure() {
   scenario_sub_ = nh_.subscribe("tracking/scenario_start", 1, &TrackingMissionRos::onScenario, this);
   ROS_INFO_STREAM_NAMED("tracking", "mrobot tracking: trial "
                                         << config_.trial_id << " (" << config_.description << "), solution " << solution
-                                        << ", policy " << lead_->policy().name() << ", seed " << seed_ << ", duration "
+                                        << ", planner " << lead_->planner().name() << ", seed " << seed_ << ", duration "
                                         << duration_s_ << " s" << (lockstep_ ? ", lockstep with the sim clock" : ""));
 }
 
@@ -464,7 +463,7 @@ void TrackingMissionRos::sendPlan(const tracking_planner::TeamPlan& plan, const 
       team_[i].wp_pub.publish(list);
     }
   }
-  const tracking_planner::TrackingPlan* last = lead_->policy().lastPlan();
+  const tracking_planner::TeamPlan* last = lead_->planner().lastPlan();
   if (last && !last->payout_maps.empty()) {
     const auto& map = last->payout_maps.back();  // level L_N, where the goals are chosen
     nav_msgs::OccupancyGrid g;
@@ -483,7 +482,7 @@ void TrackingMissionRos::sendPlan(const tracking_planner::TeamPlan& plan, const 
     payout_pub_.publish(g);
   }
   ROS_INFO_STREAM_NAMED("tracking", "mrobot tracking: plan " << lead_->counters().plans << " at t = " << lead_->time()
-                                                             << " s (" << lead_->policy().lastDecision() << ")");
+                                                             << " s (" << lead_->planner().lastDecision() << ")");
 }
 
 void TrackingMissionRos::publishOutputs(const ros::Time& now, double t) {
@@ -593,7 +592,7 @@ void TrackingMissionRos::publishMarkers(const ros::Time& now) {
     est.color.r = 1.0f, est.color.g = 0.85f, est.color.b = 0.1f;
     ma.markers.push_back(est);
   }
-  const tracking_planner::TrackingPlan* last = lead_->policy().lastPlan();
+  const tracking_planner::TeamPlan* last = lead_->planner().lastPlan();
   if (last) {
     int g = 0;
     for (const auto& goal : last->goals.goals) {

@@ -204,9 +204,14 @@ MapGrid makeCentredGrid(const LookaheadConfig& config, const Eigen::Vector2d& ce
  */
 class LookaheadMapper {
  public:
+  /** A mapper with its own SNR model, used by computeMaps(levels). */
   LookaheadMapper(const LookaheadConfig& config, SnrFunction snr, PayoutFunction payout);
-  /** Maps for @p levels (size must equal config.num_levels). */
+  /** A mapper whose SNR model is given with each call, computeMaps(levels, snr). */
+  LookaheadMapper(const LookaheadConfig& config, PayoutFunction payout);
+  /** Maps for @p levels (size must equal config.num_levels) with the mapper's own SNR model. */
   std::vector<PayoutMap> computeMaps(const std::vector<LookaheadLevel>& levels) const;
+  /** Maps for @p levels with the SNR model @p snr (e.g. the acoustic channel of this plan). */
+  std::vector<PayoutMap> computeMaps(const std::vector<LookaheadLevel>& levels, const SnrFunction& snr) const;
   /** Payout [bits] for an SNR in dB (table or direct call, as configured). */
   double payoutForSnrDb(double snr_db) const;
   const LookaheadConfig& config() const { return config_; }

@@ -60,9 +60,9 @@ struct UuvPath {
  *   Q(s,a) <- (1 - alpha) Q(s,a) + alpha (r + gamma max_a' Q(s',a')), Eq. 4.32,
  * r = payout_{l}(s') [+ progress], r(goal) = reward_gain * payout_N(goal), goal terminal.
  */
-class MultiQLearningPlanner {
+class MultiQLearner {
  public:
-  explicit MultiQLearningPlanner(const MultiQLearningConfig& config);
+  explicit MultiQLearner(const MultiQLearningConfig& config);
 
   /**
    * Learns one policy per UUV and extracts its greedy path.

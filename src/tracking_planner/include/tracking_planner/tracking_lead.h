@@ -4,12 +4,12 @@
  * @brief The lead UUV's tracking engine (thesis ch. 5, Fig. 5.6), shared by the batch world
  *        (TrackingMission) and the ROS node (mrobot's TrackingMissionRos): range reports ->
  *        ping cycles -> TargetTracker (particle filter, with the channel's sensor model) ->
- *        UuvMotionPolicy -> validated team plans. ROS-free; time is double seconds since the
+ *        TrackingPlanner -> validated team plans. ROS-free; time is double seconds since the
  *        mission start.
  *
  * Usage (both harnesses):
  * @code
- *   TrackingLead lead(cfg, seed, makePolicy(cfg.policy, cfg));
+ *   TrackingLead lead(cfg, seed, makePlanner(cfg.planner, cfg));
  *   // as reports are delivered:   lead.addReport(report, t_now);
  *   // at every event time t:      lead.advanceTo(t);
  *   //                             if (lead.planDue()) plan = lead.plan(team_positions, headings);
@@ -17,7 +17,7 @@
  * @endcode
  *
  * Seeding: every random stream of a mission is derived from its one seed by deriveSeed()
- * (channel, tracker, policy), so the simulated channel (batch world or acoustic_channel_node)
+ * (channel, tracker, planner), so the simulated channel (batch world or acoustic_channel_node)
  * and the lead draw the same numbers in both harnesses.
  *
  * Liveness: a report whose ping time lies outside [t - report_window_s, t + report_future_s]
@@ -39,14 +39,14 @@
 
 #include "tracking_planner/acoustic_channel.h"
 #include "tracking_planner/detection_model.h"
-#include "tracking_planner/policy.h"
+#include "tracking_planner/planners.h"
 #include "tracking_planner/target_tracker.h"
 #include "tracking_planner/trial_config.h"
 
 namespace tracking_planner {
 
 /** The independent random streams of one tracking mission. */
-enum class SeedStream : std::uint32_t { kChannel = 1, kTracker = 2, kPolicyRng = 3, kPolicyReset = 4 };
+enum class SeedStream : std::uint32_t { kChannel = 1, kTracker = 2, kPlannerRng = 3, kPlannerReset = 4 };
 
 /** Seed of `stream` derived from the mission seed (std::seed_seq over both halves + stream). */
 std::uint64_t deriveSeed(std::uint64_t seed, SeedStream stream);
@@ -88,20 +88,20 @@ struct LeadCounters {
   int out_of_window = 0;   ///< ... of which reports outside the ping window
   int before_start = 0;    ///< reports of pings before the start (ignored)
   int plans = 0;           ///< team plans issued
-  int rejected_plans = 0;  ///< policy outputs refused by validation
+  int rejected_plans = 0;  ///< planner outputs refused by validation
 };
 
 class TrackingLead {
  public:
   /**
    * @param config    validated mission (throws std::invalid_argument otherwise)
-   * @param seed      mission seed (deriveSeed() streams kTracker, kPolicyRng, kPolicyReset)
-   * @param policy    team policy; null -> StationaryPolicy
+   * @param seed      mission seed (deriveSeed() streams kTracker, kPlannerRng, kPlannerReset)
+   * @param planner   team planner; null -> StationaryPlanner
    * @param detection SNR -> (P_D, P_F) model of the lead's sensor model; null ->
    *                  makeInformationOptimalDetectionModel(config.detection_dof, config.detection_prior)
    */
   TrackingLead(const TrackingMissionConfig& config, std::uint64_t seed,
-               std::shared_ptr<UuvMotionPolicy> policy = nullptr,
+               std::shared_ptr<TrackingPlanner> planner = nullptr,
                std::shared_ptr<const DetectionModel> detection = nullptr, const LeadOptions& options = {});
   TrackingLead(const TrackingLead&) = delete;
   TrackingLead& operator=(const TrackingLead&) = delete;
@@ -127,10 +127,10 @@ class TrackingLead {
   /** Time of the next plan [s]. */
   double nextPlanTime() const { return next_plan_; }
   /**
-   * Ask the policy at time() (call when planDue()). `positions`/`headings` hold the whole
-   * team (index = sensor index); only active sensors are shown to the policy. Returns one
-   * list per sensor (a lost sensor's list empty) when the policy replans, else nullopt.
-   * @throws std::invalid_argument if the inputs do not match the team or the policy's output
+   * Ask the planner at time() (call when planDue()). `positions`/`headings` hold the whole
+   * team (index = sensor index); only active sensors are shown to the planner. Returns one
+   * list per sensor (a lost sensor's list empty) when the planner replans, else nullopt.
+   * @throws std::invalid_argument if the inputs do not match the team or the planner's output
    *         is malformed (wrong number of lists, non-finite waypoint); counted as rejected,
    *         the current plan stands.
    */
@@ -155,7 +155,7 @@ class TrackingLead {
 
   const TargetTracker& tracker() const { return tracker_; }
   const AcousticChannel& sensorModel() const { return sensor_model_; }
-  const UuvMotionPolicy& policy() const { return *policy_; }
+  const TrackingPlanner& planner() const { return *planner_; }
   const LeadCounters& counters() const { return counters_; }
   const TrackingMissionConfig& config() const { return config_; }
   const LeadOptions& options() const { return options_; }
@@ -164,10 +164,10 @@ class TrackingLead {
  private:
   TrackingMissionConfig config_;
   LeadOptions options_;
-  std::shared_ptr<UuvMotionPolicy> policy_;
+  std::shared_ptr<TrackingPlanner> planner_;
   AcousticChannel sensor_model_;
   TargetTracker tracker_;
-  std::mt19937_64 policy_rng_;
+  std::mt19937_64 planner_rng_;
   bool mobile_ = false;
   double duration_ = 0.0;
   double t_ = 0.0, next_plan_ = 0.0, next_ping_event_ = 0.0;

@@ -9,7 +9,7 @@
  * @code
  *   TrialSet set = loadTrials(defaultConfigDir() + "/trials.yaml");
  *   TrackingMissionConfig cfg = set.byId(0).forSolution(Solution::kLbl);
- *   TrackingMission m(cfg, seed, makePolicy(cfg.policy, cfg));
+ *   TrackingMission m(cfg, seed, makePlanner(cfg.planner, cfg));
  *   while (!m.done()) m.step(1.0);        // or m.run();
  *   MissionSummary s = m.summary();       // rmse_m, pcrlb_rmse_m, counters
  *   const auto& log = m.samples();        // one TrackingSample per sample_period_s
@@ -19,10 +19,10 @@
  * vehicle states (the target extrapolated at constant velocity, as acoustic_channel_node does),
  * modem deliveries at their exact times, the lead's fusion, plans every planning_period_s and
  * samples every sample_period_s. Same seed -> identical run (deriveSeed() streams: channel here,
- * tracker and policy in the lead).
+ * tracker and planner in the lead).
  *
  * Fault trial (TrackingMissionConfig::lost_sensor / lost_at_s): from lost_at_s on the lost UUV stops
- * where it is, pings no more, the policy sees only the active UUVs (its lists are mapped back
+ * where it is, pings no more, the planner sees only the active UUVs (its lists are mapped back
  * by index) and the tracker expects one report fewer per cycle.
  */
 
@@ -35,7 +35,7 @@
 
 #include "tracking_planner/acoustic_channel.h"
 #include "tracking_planner/pcrlb.h"
-#include "tracking_planner/policy.h"
+#include "tracking_planner/planners.h"
 #include "tracking_planner/target_tracker.h"
 #include "tracking_planner/tracking_lead.h"
 #include "tracking_planner/trial_config.h"
@@ -60,7 +60,8 @@ struct TrackingSample {
 /** Result figures of one run. */
 struct MissionSummary {
   int trial = -1;
-  std::string solution, policy;
+  std::string solution;
+  std::string planner;  ///< the planner's name (summary.csv column `policy`, kept for existing tables)
   std::uint64_t seed = 0;
   double duration_s = 0.0;
   double rmse_m = 0.0;        ///< sqrt(mean error^2) over all samples (thesis "avg. RMSE")
@@ -79,12 +80,12 @@ class TrackingMission {
   /**
    * @param config validated mission (throws std::invalid_argument otherwise)
    * @param seed   master seed
-   * @param policy UUV motion policy (null -> StationaryPolicy)
+   * @param planner UUV team planner (null -> StationaryPlanner)
    * @param detection SNR -> (P_D, P_F) model (null -> makeInformationOptimalDetectionModel(
    *                  config.detection_dof, config.detection_prior)); share one between runs
    */
   TrackingMission(const TrackingMissionConfig& config, std::uint64_t seed,
-                  std::shared_ptr<UuvMotionPolicy> policy = nullptr,
+                  std::shared_ptr<TrackingPlanner> planner = nullptr,
                   std::shared_ptr<const DetectionModel> detection = nullptr);
 
   /** Advance the simulation by dt_s [s] (> 0); no-op once done(). */
@@ -100,7 +101,7 @@ class TrackingMission {
   const std::vector<Eigen::Vector2d>& sensorPositions() const { return pos_; }
   /** True if sensor i is active at the current time (false after its loss). */
   bool sensorActive(std::size_t i) const { return lead_.sensorActive(i); }
-  /** Indices of the active sensors, in order (what the policy's lists refer to). */
+  /** Indices of the active sensors, in order (what the planner's lists refer to). */
   std::vector<std::size_t> activeSensors() const { return lead_.activeSensors(); }
   const TrackingLead& lead() const { return lead_; }
   const TargetTracker& tracker() const { return lead_.tracker(); }

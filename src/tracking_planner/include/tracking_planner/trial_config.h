@@ -52,13 +52,15 @@ struct TrackingMissionConfig {
   double first_ping_s = 1.0;
   double max_duration_s = 12000.0;  ///< cap if the target never reaches end_x
   double sample_period_s = 1.0;     ///< RMSE sampling (thesis: 1 s)
-  double planning_period_s = 1.0;   ///< how often the policy is asked
+  double planning_period_s = 1.0;   ///< how often the planner is asked
   double waypoint_acceptance_m = 5.0;
   Polygon boundary;
   int detection_dof = 4;              ///< chi-squared nu of the ROC
   double detection_prior = 0.5;       ///< prior of the information measure
-  std::string policy = "stationary";  ///< used for Solution::kUuv
-  std::string planner_yaml;           ///< raw `planner:` section for the policy
+  /** Planner name (makePlanner) used for Solution::kUuv; YAML key `mission.policy` (the key keeps
+   *  its name so that existing trials files stay valid). */
+  std::string planner = "stationary";
+  std::string planner_yaml;  ///< raw `planner:` section for the planner
   void validate() const;
 };
 
@@ -76,7 +78,7 @@ struct TrialSpec {
   double target_speed_kn = 0.0, uuv_speed_kn = 0.0;
   ThesisReference thesis;
   TrackingMissionConfig base;  ///< fully resolved, solution not yet applied
-  /** Mission config for one solution: LBL -> stationary beacons; UUV -> policy (stationary
+  /** Mission config for one solution: LBL -> stationary beacons; UUV -> planner (stationary
    *  if uuv_speed_kn == 0, e.g. trials 0 and 19). */
   TrackingMissionConfig forSolution(Solution s) const;
 };

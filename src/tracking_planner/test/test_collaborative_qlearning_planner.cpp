@@ -1,6 +1,6 @@
-// The "qlearning" UuvMotionPolicy adapter (TrackingPlanner inside the TrackingMission engine,
-// thesis Sec. 5.1.3, Fig. 5.6, Table 5.1).
-#include "tracking_planner/multi_qlearning_policy.h"
+// The "qlearning" tracking planner (CollaborativeQLearningPlanner) behind the TrackingPlanner
+// interface, inside the TrackingMission engine (thesis Sec. 5.1.3, Fig. 5.6, Table 5.1).
+#include "tracking_planner/collaborative_qlearning_planner.h"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +15,7 @@
 #include "tracking_planner/acoustics.h"
 #include "tracking_planner/detection_model.h"
 #include "tracking_planner/particle_filter.h"
-#include "tracking_planner/policy.h"
+#include "tracking_planner/planners.h"
 #include "tracking_planner/tracking_mission.h"
 #include "tracking_planner/trial_config.h"
 #include "vehicle_sims/angles.h"
@@ -33,20 +33,20 @@ constexpr double kSpeed = 2.0 * tp::kKnotMps;  // target and UUVs, 2 kn
  * A filter that has tracked a target moving from (1000, 1500) m at 2 kn, heading 9 deg, for
  * 120 s (a position fix every 10 s), as the engine's tracker would hold it.
  */
-class PolicyTest : public ::testing::Test {
+class PlannerTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     channel_ = new tp::AcousticChannel(tp::AcousticConfig(), tp::ChannelConfig(),
                                        tp::makeInformationOptimalDetectionModel(4, 0.5));
-    tp::MultiQLearningPolicyConfig cfg;  // Table 5.1 defaults
-    cfg.planner.lookahead.uuv_speed_mps = kSpeed;
-    policy_a_ = new tp::MultiQLearningPolicy(cfg);
-    policy_b_ = new tp::MultiQLearningPolicy(cfg);
+    tp::CollaborativeQLearningConfig cfg;  // Table 5.1 defaults
+    cfg.lookahead.uuv_speed_mps = kSpeed;
+    planner_a_ = new tp::CollaborativeQLearningPlanner(cfg);
+    planner_b_ = new tp::CollaborativeQLearningPlanner(cfg);
   }
   static void TearDownTestSuite() {
     delete channel_;
-    delete policy_a_;
-    delete policy_b_;
+    delete planner_a_;
+    delete planner_b_;
   }
 
   void SetUp() override {
@@ -58,13 +58,13 @@ class PolicyTest : public ::testing::Test {
       filter_->updatePosition(start_ + v * t, Eigen::Matrix2d::Identity() * 4.0);
     }
     filter_->predictTo(t0_);
-    ctx_ = context(t0_);
-    policy_a_->reset(5);
-    policy_b_->reset(5);
+    request_ = request(t0_);
+    planner_a_->reset(5);
+    planner_b_->reset(5);
   }
 
-  tp::PlanningContext context(double t) const {
-    tp::PlanningContext c;
+  tp::TeamPlanRequest request(double t) const {
+    tp::TeamPlanRequest c;
     c.t_s = t;
     c.target = filter_->state();
     c.filter = filter_.get();
@@ -73,14 +73,14 @@ class PolicyTest : public ::testing::Test {
     c.uuv_speed_mps = kSpeed;
     c.channel = channel_;
     c.boundary = nullptr;
-    c.rng = nullptr;  // the policy's own generator (seeded by reset)
+    c.rng = nullptr;  // the planner's own generator (seeded by reset)
     return c;
   }
 
   /** Every list ends at its goal, the goals lie outside the stand-off of L_N, are spaced. */
-  static void expectGoalLists(const tp::TeamPlan& plan, const tp::MultiQLearningPolicy& policy,
+  static void expectGoalLists(const tp::TeamPlan& plan, const tp::CollaborativeQLearningPlanner& planner,
                               const std::vector<Vector2d>& uuvs) {
-    const tp::TrackingPlan* p = policy.lastPlan();
+    const tp::TeamPlan* p = planner.lastPlan();
     ASSERT_NE(p, nullptr);
     ASSERT_EQ(plan.waypoints.size(), uuvs.size());
     ASSERT_EQ(p->goals.goals.size(), uuvs.size());
@@ -109,16 +109,16 @@ class PolicyTest : public ::testing::Test {
   }
 
   static tp::AcousticChannel* channel_;
-  static tp::MultiQLearningPolicy* policy_a_;
-  static tp::MultiQLearningPolicy* policy_b_;
+  static tp::CollaborativeQLearningPlanner* planner_a_;
+  static tp::CollaborativeQLearningPlanner* planner_b_;
   const Vector2d start_{1000.0, 1500.0};
   const double t0_ = 120.0;
   std::unique_ptr<tp::ParticleFilter> filter_;
-  tp::PlanningContext ctx_;
+  tp::TeamPlanRequest request_;
 };
-tp::AcousticChannel* PolicyTest::channel_ = nullptr;
-tp::MultiQLearningPolicy* PolicyTest::policy_a_ = nullptr;
-tp::MultiQLearningPolicy* PolicyTest::policy_b_ = nullptr;
+tp::AcousticChannel* PlannerTest::channel_ = nullptr;
+tp::CollaborativeQLearningPlanner* PlannerTest::planner_a_ = nullptr;
+tp::CollaborativeQLearningPlanner* PlannerTest::planner_b_ = nullptr;
 
 bool samePlan(const tp::TeamPlan& a, const tp::TeamPlan& b) {
   if (a.waypoints.size() != b.waypoints.size()) return false;
@@ -132,16 +132,16 @@ bool samePlan(const tp::TeamPlan& a, const tp::TeamPlan& b) {
 
 }  // namespace
 
-TEST_F(PolicyTest, FirstCallPlansThreeListsEndingAtGoalsOutsideStandoff) {
-  EXPECT_EQ(policy_a_->name(), "qlearning");
-  EXPECT_EQ(policy_a_->lastPlan(), nullptr);
-  const auto plan = policy_a_->plan(ctx_);
+TEST_F(PlannerTest, FirstCallPlansThreeListsEndingAtGoalsOutsideStandoff) {
+  EXPECT_EQ(planner_a_->name(), "qlearning");
+  EXPECT_EQ(planner_a_->lastPlan(), nullptr);
+  const auto plan = planner_a_->plan(request_);
   ASSERT_TRUE(plan.has_value());
-  EXPECT_EQ(policy_a_->lastDecision(), "no_plan");
-  EXPECT_EQ(policy_a_->planCount(), 1);
-  expectGoalLists(*plan, *policy_a_, ctx_.uuv_positions);
+  EXPECT_EQ(planner_a_->lastDecision(), "no_plan");
+  EXPECT_EQ(planner_a_->planCount(), 1);
+  expectGoalLists(*plan, *planner_a_, request_.uuv_positions);
   // The levels come from the filter's prediction: L_N = predictMean(N ts).
-  const tp::TrackingPlan* p = policy_a_->lastPlan();
+  const tp::TeamPlan* p = planner_a_->lastPlan();
   ASSERT_EQ(p->levels.size(), 7u);
   EXPECT_NEAR(p->ts_s, 40.0 / kSpeed, 1e-9);
   EXPECT_LT((p->levels.back().position_m - filter_->predictMean(7.0 * p->ts_s)).norm(), 1e-9);
@@ -150,9 +150,9 @@ TEST_F(PolicyTest, FirstCallPlansThreeListsEndingAtGoalsOutsideStandoff) {
   EXPECT_NEAR(p->estimate.heading_rad, 9 * kDeg, 5 * kDeg);
 }
 
-TEST_F(PolicyTest, SnrOfThePayoutMapsIsTheChannelsSonarEquation) {
-  ASSERT_TRUE(policy_a_->plan(ctx_).has_value());
-  const auto& m = policy_a_->lastPlan()->payout_maps.back();
+TEST_F(PlannerTest, SnrOfThePayoutMapsIsTheChannelsSonarEquation) {
+  ASSERT_TRUE(planner_a_->plan(request_).has_value());
+  const auto& m = planner_a_->lastPlan()->payout_maps.back();
   for (std::size_t i : {0ul, 1000ul, 2837ul, 5624ul}) {
     const Vector2d c = m.grid.cellCenter(m.grid.cell(i));
     const double expect = channel_->acoustics().activeSnrDb(
@@ -162,165 +162,165 @@ TEST_F(PolicyTest, SnrOfThePayoutMapsIsTheChannelsSonarEquation) {
   }
 }
 
-TEST_F(PolicyTest, ReturnsNulloptWhenNothingChanged) {
-  ASSERT_TRUE(policy_a_->plan(ctx_).has_value());
-  const tp::TrackingPlan* first = policy_a_->lastPlan();
+TEST_F(PlannerTest, ReturnsNulloptWhenNothingChanged) {
+  ASSERT_TRUE(planner_a_->plan(request_).has_value());
+  const tp::TeamPlan* first = planner_a_->lastPlan();
   const double t_first = first->time_s;
-  auto c = ctx_;
+  auto c = request_;
   c.t_s = t0_ + 1.0;
-  EXPECT_FALSE(policy_a_->plan(c).has_value());
-  EXPECT_EQ(policy_a_->lastDecision(), "none");
+  EXPECT_FALSE(planner_a_->plan(c).has_value());
+  EXPECT_EQ(planner_a_->lastDecision(), "none");
   c.t_s = t0_ + 100.0;  // UUVs have moved along the plan: still no replan
   c.uuv_positions[0] += Vector2d(60.0, 70.0);
-  EXPECT_FALSE(policy_a_->plan(c).has_value());
-  EXPECT_EQ(policy_a_->planCount(), 1);
-  EXPECT_EQ(policy_a_->lastPlan()->time_s, t_first);
+  EXPECT_FALSE(planner_a_->plan(c).has_value());
+  EXPECT_EQ(planner_a_->planCount(), 1);
+  EXPECT_EQ(planner_a_->lastPlan()->time_s, t_first);
 }
 
-TEST_F(PolicyTest, ReplansAfterTheTimeLimitAndOnASpeedChange) {
-  ASSERT_TRUE(policy_a_->plan(ctx_).has_value());
-  const double limit = policy_a_->planner().replanTimeLimit();
+TEST_F(PlannerTest, ReplansAfterTheTimeLimitAndOnASpeedChange) {
+  ASSERT_TRUE(planner_a_->plan(request_).has_value());
+  const double limit = planner_a_->replanTimeLimit();
   EXPECT_NEAR(limit, 5.0 * 40.0 / kSpeed, 1e-9);  // L_(N-2) ts, Table 5.1
-  auto c = ctx_;
+  auto c = request_;
   c.t_s = t0_ + limit - 1.0;
-  EXPECT_FALSE(policy_a_->plan(c).has_value());
+  EXPECT_FALSE(planner_a_->plan(c).has_value());
   c.t_s = t0_ + limit;
-  const auto p = policy_a_->plan(c);
+  const auto p = planner_a_->plan(c);
   ASSERT_TRUE(p.has_value());
-  EXPECT_EQ(policy_a_->lastDecision(), "time");
-  EXPECT_EQ(policy_a_->lastPlan()->time_s, t0_ + limit);
-  expectGoalLists(*p, *policy_a_, c.uuv_positions);
+  EXPECT_EQ(planner_a_->lastDecision(), "time");
+  EXPECT_EQ(planner_a_->lastPlan()->time_s, t0_ + limit);
+  expectGoalLists(*p, *planner_a_, c.uuv_positions);
   // speed estimate +25 % one second later: criterion 1
   c.t_s += 1.0;
   c.target.speed_mps *= 1.25;
-  ASSERT_TRUE(policy_a_->plan(c).has_value());
-  EXPECT_EQ(policy_a_->lastDecision(), "speed");
+  ASSERT_TRUE(planner_a_->plan(c).has_value());
+  EXPECT_EQ(planner_a_->lastDecision(), "speed");
   // heading estimate +40 deg (> 20 % of a half turn): criterion 2
   c.t_s += 1.0;
   c.target.heading_rad += 40 * kDeg;
-  ASSERT_TRUE(policy_a_->plan(c).has_value());
-  EXPECT_EQ(policy_a_->lastDecision(), "heading");
-  EXPECT_EQ(policy_a_->planCount(), 4);
+  ASSERT_TRUE(planner_a_->plan(c).has_value());
+  EXPECT_EQ(planner_a_->lastDecision(), "heading");
+  EXPECT_EQ(planner_a_->planCount(), 4);
 }
 
-TEST_F(PolicyTest, SameSeedSamePlan) {
-  const auto a = policy_a_->plan(ctx_);
-  const auto b = policy_b_->plan(ctx_);
+TEST_F(PlannerTest, SameSeedSamePlan) {
+  const auto a = planner_a_->plan(request_);
+  const auto b = planner_b_->plan(request_);
   ASSERT_TRUE(a && b);
   EXPECT_TRUE(samePlan(*a, *b));
-  // with the engine's generator (ctx.rng) instead of the policy's own
-  policy_a_->reset(1);
-  policy_b_->reset(2);
+  // with the engine's generator (request.rng) instead of the planner's own
+  planner_a_->reset(1);
+  planner_b_->reset(2);
   std::mt19937_64 ra(77), rb(77);
-  auto c = ctx_;
+  auto c = request_;
   c.rng = &ra;
-  const auto a2 = policy_a_->plan(c);
+  const auto a2 = planner_a_->plan(c);
   c.rng = &rb;
-  const auto b2 = policy_b_->plan(c);
+  const auto b2 = planner_b_->plan(c);
   ASSERT_TRUE(a2 && b2);
   EXPECT_TRUE(samePlan(*a2, *b2));
-  EXPECT_NE(ra(), std::mt19937_64(77)());  // the policy really drew from ctx.rng
+  EXPECT_NE(ra(), std::mt19937_64(77)());  // the planner really drew from request.rng
 }
 
-TEST_F(PolicyTest, TwoUuvTeamIsPlannedForTheUuvsPresent) {
-  auto c = ctx_;
+TEST_F(PlannerTest, TwoUuvTeamIsPlannedForTheUuvsPresent) {
+  auto c = request_;
   c.uuv_positions = {{700, 700}, {2000, 2000}};  // UUV 2 lost
   c.uuv_headings_rad = {0.0, 0.0};
-  const auto p = policy_a_->plan(c);
+  const auto p = planner_a_->plan(c);
   ASSERT_TRUE(p.has_value());
-  expectGoalLists(*p, *policy_a_, c.uuv_positions);
+  expectGoalLists(*p, *planner_a_, c.uuv_positions);
   // the two goals are spread around the target (bearing constraint, 60 deg)
-  const auto& g = policy_a_->lastPlan()->goals;
+  const auto& g = planner_a_->lastPlan()->goals;
   EXPECT_EQ(g.relaxation, 0);
   EXPECT_GE(std::abs(std::remainder(g.goals[0].bearing_from_target_rad - g.goals[1].bearing_from_target_rad, 2 * kPi)),
             60 * kDeg - 1e-9);
 }
 
-TEST_F(PolicyTest, LosingAUuvMidMissionForcesAReplanForTheRest) {
-  ASSERT_TRUE(policy_a_->plan(ctx_).has_value());
-  auto c = ctx_;
+TEST_F(PlannerTest, LosingAUuvMidMissionForcesAReplanForTheRest) {
+  ASSERT_TRUE(planner_a_->plan(request_).has_value());
+  auto c = request_;
   c.t_s = t0_ + 10.0;
-  EXPECT_FALSE(policy_a_->plan(c).has_value());
+  EXPECT_FALSE(planner_a_->plan(c).has_value());
   c.uuv_positions.pop_back();
   c.uuv_headings_rad.pop_back();
-  const auto p = policy_a_->plan(c);
+  const auto p = planner_a_->plan(c);
   ASSERT_TRUE(p.has_value());
-  EXPECT_EQ(policy_a_->lastDecision(), "team_size");
-  expectGoalLists(*p, *policy_a_, c.uuv_positions);
+  EXPECT_EQ(planner_a_->lastDecision(), "team_size");
+  expectGoalLists(*p, *planner_a_, c.uuv_positions);
   c.t_s += 1.0;
-  EXPECT_FALSE(policy_a_->plan(c).has_value());
+  EXPECT_FALSE(planner_a_->plan(c).has_value());
 }
 
-TEST_F(PolicyTest, DoesNotPlanWithoutAnInitialisedTarget) {
-  auto c = ctx_;
+TEST_F(PlannerTest, DoesNotPlanWithoutAnInitialisedTarget) {
+  auto c = request_;
   c.target.initialized = false;
-  EXPECT_FALSE(policy_a_->plan(c).has_value());
-  EXPECT_EQ(policy_a_->lastDecision(), "target_not_initialized");
-  EXPECT_EQ(policy_a_->lastPlan(), nullptr);
+  EXPECT_FALSE(planner_a_->plan(c).has_value());
+  EXPECT_EQ(planner_a_->lastDecision(), "target_not_initialized");
+  EXPECT_EQ(planner_a_->lastPlan(), nullptr);
 }
 
-TEST_F(PolicyTest, BadContextThrowsNamingTheField) {
-  auto c = ctx_;
+TEST_F(PlannerTest, BadRequestThrowsNamingTheField) {
+  auto c = request_;
   c.channel = nullptr;
   try {
-    policy_a_->plan(c);
+    planner_a_->plan(c);
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("ctx.channel"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("request.channel"), std::string::npos) << e.what();
   }
-  c = ctx_;
+  c = request_;
   c.filter = nullptr;
-  EXPECT_THROW(policy_a_->plan(c), std::invalid_argument);
-  c = ctx_;
+  EXPECT_THROW(planner_a_->plan(c), std::invalid_argument);
+  c = request_;
   c.uuv_positions.clear();
-  EXPECT_THROW(policy_a_->plan(c), std::invalid_argument);
-  c = ctx_;
+  EXPECT_THROW(planner_a_->plan(c), std::invalid_argument);
+  c = request_;
   c.uuv_positions[1].x() = std::nan("");
   try {
-    policy_a_->plan(c);
+    planner_a_->plan(c);
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("ctx.uuv_positions[1]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("request.uuv_positions[1]"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(policy_a_->lastPlan(), nullptr);
+  EXPECT_EQ(planner_a_->lastPlan(), nullptr);
 }
 
-TEST(PolicyConfig, Table51KeysAndProjectKeysAreRead) {
-  const auto c = tp::multiQLearningPolicyConfigFromYaml(
+TEST(PlannerConfig, Table51KeysAndProjectKeysAreRead) {
+  const auto c = tp::collaborativeQLearningConfigFromYaml(
       "{max_lookahead: 5, payout_map_m: 2000, cell_m: 50, gamma: 0.6, reward_gain: 4, epsilon: 0.3, alpha: 0.2,"
       " velocity_change_pct: 25, heading_change_pct: 10, standoff_m: 250, time_limit_levels: 2,"
       " heading_full_scale_deg: 90, min_bearing_separation_deg: 45, progress_reward_bits: 0}");
-  EXPECT_EQ(c.planner.lookahead.num_levels, 5);
-  EXPECT_DOUBLE_EQ(c.planner.lookahead.map_size_m, 2000.0);
-  EXPECT_DOUBLE_EQ(c.planner.lookahead.cell_size_m, 50.0);
-  EXPECT_DOUBLE_EQ(c.planner.qlearning.gamma, 0.6);
-  EXPECT_DOUBLE_EQ(c.planner.qlearning.reward_gain, 4.0);
-  EXPECT_DOUBLE_EQ(c.planner.qlearning.epsilon, 0.3);
-  EXPECT_DOUBLE_EQ(c.planner.qlearning.alpha, 0.2);
-  EXPECT_DOUBLE_EQ(c.planner.replan.speed_change_fraction, 0.25);
-  EXPECT_DOUBLE_EQ(c.planner.replan.heading_change_fraction, 0.10);
-  EXPECT_DOUBLE_EQ(c.planner.lookahead.standoff_radius_m, 250.0);
-  EXPECT_EQ(c.planner.replan.time_limit_levels, 2);
-  EXPECT_NEAR(c.planner.replan.heading_full_scale_rad, kPi / 2, 1e-12);
-  EXPECT_NEAR(c.planner.goals.min_bearing_separation_rad, kPi / 4, 1e-12);
-  EXPECT_DOUBLE_EQ(c.planner.qlearning.progress_reward_bits, 0.0);
+  EXPECT_EQ(c.lookahead.num_levels, 5);
+  EXPECT_DOUBLE_EQ(c.lookahead.map_size_m, 2000.0);
+  EXPECT_DOUBLE_EQ(c.lookahead.cell_size_m, 50.0);
+  EXPECT_DOUBLE_EQ(c.qlearning.gamma, 0.6);
+  EXPECT_DOUBLE_EQ(c.qlearning.reward_gain, 4.0);
+  EXPECT_DOUBLE_EQ(c.qlearning.epsilon, 0.3);
+  EXPECT_DOUBLE_EQ(c.qlearning.alpha, 0.2);
+  EXPECT_DOUBLE_EQ(c.replan.speed_change_fraction, 0.25);
+  EXPECT_DOUBLE_EQ(c.replan.heading_change_fraction, 0.10);
+  EXPECT_DOUBLE_EQ(c.lookahead.standoff_radius_m, 250.0);
+  EXPECT_EQ(c.replan.time_limit_levels, 2);
+  EXPECT_NEAR(c.replan.heading_full_scale_rad, kPi / 2, 1e-12);
+  EXPECT_NEAR(c.goals.min_bearing_separation_rad, kPi / 4, 1e-12);
+  EXPECT_DOUBLE_EQ(c.qlearning.progress_reward_bits, 0.0);
   // defaults = Table 5.1
-  const auto d = tp::multiQLearningPolicyConfigFromYaml("");
-  EXPECT_EQ(d.planner.lookahead.num_levels, 7);
-  EXPECT_DOUBLE_EQ(d.planner.lookahead.map_size_m, 3000.0);
-  EXPECT_DOUBLE_EQ(d.planner.lookahead.cell_size_m, 40.0);
-  EXPECT_DOUBLE_EQ(d.planner.qlearning.gamma, 0.5);
-  EXPECT_DOUBLE_EQ(d.planner.qlearning.reward_gain, 6.0);
-  EXPECT_DOUBLE_EQ(d.planner.qlearning.epsilon, 0.4);
-  EXPECT_DOUBLE_EQ(d.planner.qlearning.alpha, 0.1);
-  EXPECT_DOUBLE_EQ(d.planner.replan.speed_change_fraction, 0.2);
-  EXPECT_DOUBLE_EQ(d.planner.replan.heading_change_fraction, 0.2);
+  const auto d = tp::collaborativeQLearningConfigFromYaml("");
+  EXPECT_EQ(d.lookahead.num_levels, 7);
+  EXPECT_DOUBLE_EQ(d.lookahead.map_size_m, 3000.0);
+  EXPECT_DOUBLE_EQ(d.lookahead.cell_size_m, 40.0);
+  EXPECT_DOUBLE_EQ(d.qlearning.gamma, 0.5);
+  EXPECT_DOUBLE_EQ(d.qlearning.reward_gain, 6.0);
+  EXPECT_DOUBLE_EQ(d.qlearning.epsilon, 0.4);
+  EXPECT_DOUBLE_EQ(d.qlearning.alpha, 0.1);
+  EXPECT_DOUBLE_EQ(d.replan.speed_change_fraction, 0.2);
+  EXPECT_DOUBLE_EQ(d.replan.heading_change_fraction, 0.2);
 }
 
-TEST(PolicyConfig, BadKeysAndValuesThrowNamingTheKey) {
+TEST(PlannerConfig, BadKeysAndValuesThrowNamingTheKey) {
   auto expectThrowNaming = [](const std::string& yaml, const std::string& name) {
     try {
-      tp::multiQLearningPolicyConfigFromYaml(yaml);
+      tp::collaborativeQLearningConfigFromYaml(yaml);
       ADD_FAILURE() << "no throw for " << yaml;
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
@@ -333,33 +333,33 @@ TEST(PolicyConfig, BadKeysAndValuesThrowNamingTheKey) {
   expectThrowNaming("[1, 2]", "map");
 }
 
-TEST(PolicyConfig, MissionTrial1GivesTheQLearningPolicyWithTable51) {
+TEST(PlannerConfig, MissionTrial1GivesTheQLearningPlannerWithTable51) {
   const tp::TrialSet set = tp::loadTrials(tp::defaultConfigDir() + "/trials.yaml");
   const tp::TrackingMissionConfig m = set.byId(1).forSolution(tp::Solution::kUuv);
-  ASSERT_EQ(m.policy, "qlearning");
-  const auto c = tp::multiQLearningPolicyConfigFromMission(m);
-  EXPECT_EQ(c.planner.lookahead.num_levels, 7);
-  EXPECT_DOUBLE_EQ(c.planner.lookahead.uuv_speed_mps, m.uuv_speed_mps);
-  EXPECT_DOUBLE_EQ(c.planner.lookahead.prior, m.detection_prior);
+  ASSERT_EQ(m.planner, "qlearning");
+  const auto c = tp::plannerConfigForMission(m);
+  EXPECT_EQ(c.lookahead.num_levels, 7);
+  EXPECT_DOUBLE_EQ(c.lookahead.uuv_speed_mps, m.uuv_speed_mps);
+  EXPECT_DOUBLE_EQ(c.lookahead.prior, m.detection_prior);
   EXPECT_DOUBLE_EQ(c.detection_dof, m.detection_dof);
-  // makePolicy picks this adapter up by name
-  const auto p = tp::makePolicy("qlearning", m);
+  // makePlanner picks this planner up by name
+  const auto p = tp::makePlanner("qlearning", m);
   ASSERT_NE(p, nullptr);
   EXPECT_EQ(p->name(), "qlearning");
-  EXPECT_NE(dynamic_cast<tp::MultiQLearningPolicy*>(p.get()), nullptr);
+  EXPECT_NE(dynamic_cast<tp::CollaborativeQLearningPlanner*>(p.get()), nullptr);
 }
 
 // Inside the engine: the UUVs follow the plans towards the target (trial 1, first 400 s).
-TEST(PolicyInMission, UuvsCloseOnTheTargetAndReplan) {
+TEST(PlannerInMission, UuvsCloseOnTheTargetAndReplan) {
   const tp::TrialSet set = tp::loadTrials(tp::defaultConfigDir() + "/trials.yaml");
   tp::TrackingMissionConfig m = set.byId(1).forSolution(tp::Solution::kUuv);
-  auto policy = std::make_shared<tp::MultiQLearningPolicy>(tp::multiQLearningPolicyConfigFromMission(m));
-  tp::TrackingMission mission(m, 3, policy);
+  auto planner = std::make_shared<tp::CollaborativeQLearningPlanner>(tp::plannerConfigForMission(m));
+  tp::TrackingMission mission(m, 3, planner);
   const auto start = mission.sensorPositions();
   const double d0 = (start[2] - mission.targetPosition()).norm();
   while (mission.time() < 400.0) mission.step(1.0);
-  ASSERT_NE(policy->lastPlan(), nullptr);
-  EXPECT_GE(policy->planCount(), 2);  // the time trigger at least
+  ASSERT_NE(planner->lastPlan(), nullptr);
+  EXPECT_GE(planner->planCount(), 2);  // the time trigger at least
   const auto& now = mission.sensorPositions();
   for (std::size_t j = 0; j < 3; ++j) EXPECT_GT((now[j] - start[j]).norm(), 100.0) << j;
   // UUV 3 starts 1.4 km from the target: it has closed in
@@ -368,11 +368,11 @@ TEST(PolicyInMission, UuvsCloseOnTheTargetAndReplan) {
 
 namespace {
 /** A plan whose levels all hold a target at rest at the origin with a 300 m stand-off. */
-tp::TrackingPlan restingTargetPlan() {
-  tp::TrackingPlan p;
+tp::TeamPlan restingTargetPlan() {
+  tp::TeamPlan p;
   p.time_s = 0.0;
   p.ts_s = 40.0 / kSpeed;
-  p.estimate.position_m = Vector2d::Zero();
+  p.estimate.position = Vector2d::Zero();
   for (int n = 1; n <= 7; ++n) {
     tp::LookaheadLevel l;
     l.time_s = n * p.ts_s;
@@ -435,7 +435,7 @@ TEST(ShortcutPath, UsesTheTargetPredictedForTheArrivalTime) {
   // leg at the time the UUV is there, so the leg is clear.
   const Vector2d start(-100, -600);
   const std::vector<Vector2d> around = {{-500, -600}, {-500, 600}, {-100, 600}};
-  tp::TrackingPlan plan = restingTargetPlan();
+  tp::TeamPlan plan = restingTargetPlan();
   const auto blocked = tp::shortcutPath(start, around, plan, kSpeed);
   EXPECT_GT(blocked.size(), 1u);
   for (int n = 1; n <= 7; ++n) plan.levels[n - 1].position_m = Vector2d(n * 40.0, 0.0);  // 40 m per ts
@@ -444,22 +444,22 @@ TEST(ShortcutPath, UsesTheTargetPredictedForTheArrivalTime) {
   EXPECT_EQ(clear.back(), around.back());
 }
 
-TEST_F(PolicyTest, WithoutShortcutTheListsAreTheLearntCellPaths) {
-  tp::MultiQLearningPolicyConfig cfg;
-  cfg.planner.lookahead.uuv_speed_mps = kSpeed;
+TEST_F(PlannerTest, WithoutShortcutTheListsAreTheLearntCellPaths) {
+  tp::CollaborativeQLearningConfig cfg;
+  cfg.lookahead.uuv_speed_mps = kSpeed;
   cfg.shortcut_paths = false;
-  tp::MultiQLearningPolicy policy(cfg);
-  policy.reset(5);
-  const auto plan = policy.plan(ctx_);
+  tp::CollaborativeQLearningPlanner planner(cfg);
+  planner.reset(5);
+  const auto plan = planner.plan(request_);
   ASSERT_TRUE(plan.has_value());
-  for (std::size_t j = 0; j < 3; ++j) EXPECT_EQ(plan->waypoints[j], policy.lastPlan()->paths[j].waypoints_m) << j;
+  for (std::size_t j = 0; j < 3; ++j) EXPECT_EQ(plan->waypoints[j], planner.lastPlan()->paths[j].waypoints_m) << j;
   // the shortcut version (same seed, same learnt paths) is never longer
-  const auto short_plan = policy_a_->plan(ctx_);
+  const auto short_plan = planner_a_->plan(request_);
   ASSERT_TRUE(short_plan.has_value());
   for (std::size_t j = 0; j < 3; ++j) {
     EXPECT_EQ(short_plan->waypoints[j].back(), plan->waypoints[j].back()) << j;
-    EXPECT_LE(pathLength(ctx_.uuv_positions[j], short_plan->waypoints[j]),
-              pathLength(ctx_.uuv_positions[j], plan->waypoints[j]) + 1e-9)
+    EXPECT_LE(pathLength(request_.uuv_positions[j], short_plan->waypoints[j]),
+              pathLength(request_.uuv_positions[j], plan->waypoints[j]) + 1e-9)
         << j;
   }
 }

@@ -1,4 +1,6 @@
-#include "tracking_planner/tracking_planner.h"
+// The planning step and the replanning criteria of the collaborative Q-learning planner
+// (CollaborativeQLearningPlanner::makePlan / needsReplan, evaluateReplan; Sec. 5.1.3, Table 5.1).
+#include "tracking_planner/collaborative_qlearning_planner.h"
 
 #include "test_models.h"
 
@@ -22,36 +24,41 @@ namespace {
 using vehicle_sims::kPi;
 constexpr double kDeg = kPi / 180.0;
 
-class TrackingPlannerTest : public ::testing::Test {
+class PlanStepTest : public ::testing::Test {
  protected:
   void SetUp() override {
     cfg_.lookahead.standoff_radius_m = 300.0;
-    request_.time_s = 1000.0;
-    request_.uuv_positions_m = {{700, 700}, {700, 2700}, {2000, 2000}};
-    request_.estimate.position_m = Eigen::Vector2d(1500.0, 1500.0);
-    request_.estimate.speed_mps = 1.0;
-    request_.estimate.heading_rad = 10.0 * kDeg;
+    request_.t_s = 1000.0;
+    request_.uuv_positions = {{700, 700}, {700, 2700}, {2000, 2000}};
+    request_.target.position = Eigen::Vector2d(1500.0, 1500.0);
+    request_.target.speed_mps = 1.0;
+    request_.target.heading_rad = 10.0 * kDeg;
   }
-  tp::TrackingPlanner makePlanner() const {
-    return tp::TrackingPlanner(cfg_, tp::test::prismSnr(85.0), tp::test::saturatingPayout());
+  tp::CollaborativeQLearningPlanner build() const {
+    return tp::CollaborativeQLearningPlanner(cfg_, tp::test::saturatingPayout());
   }
-  tp::TrackingPlannerConfig cfg_;
+  /** makePlan with the stand-in sonar equation; @p levels empty = constant-velocity levels. */
+  static const tp::TeamPlan& plan(tp::CollaborativeQLearningPlanner& planner, const tp::TeamPlanRequest& request,
+                                  std::mt19937_64& rng, const std::vector<tp::LookaheadLevel>& levels = {}) {
+    return planner.makePlan(request, levels, tp::test::prismSnr(85.0), rng);
+  }
+  tp::CollaborativeQLearningConfig cfg_;
   tp::TeamPlanRequest request_;
 };
 }  // namespace
 
-TEST_F(TrackingPlannerTest, PlanProducesMapsGoalsAndWaypointsForThreeUuvs) {
-  auto planner = makePlanner();
+TEST_F(PlanStepTest, PlanProducesMapsGoalsAndWaypointsForThreeUuvs) {
+  auto planner = build();
   EXPECT_FALSE(planner.hasPlan());
-  EXPECT_TRUE(planner.needsReplan(0.0, request_.estimate).no_plan);
+  EXPECT_TRUE(planner.needsReplan(0.0, request_.target).no_plan);
   std::mt19937_64 rng(42);
-  const auto& plan = planner.plan(request_, rng);
+  const auto& plan = PlanStepTest::plan(planner, request_, rng);
   EXPECT_TRUE(planner.hasPlan());
   ASSERT_EQ(plan.payout_maps.size(), 7u);
   ASSERT_EQ(plan.levels.size(), 7u);
   EXPECT_NEAR(plan.levels.back().time_s, 1000.0 + 7.0 * plan.ts_s, 1e-9);
   const Eigen::Vector2d expected_n =
-      request_.estimate.position_m + 7.0 * plan.ts_s * Eigen::Vector2d(std::cos(10 * kDeg), std::sin(10 * kDeg));
+      request_.target.position + 7.0 * plan.ts_s * Eigen::Vector2d(std::cos(10 * kDeg), std::sin(10 * kDeg));
   EXPECT_NEAR((plan.payout_maps.back().target_m - expected_n).norm(), 0.0, 1e-9);
   EXPECT_EQ(plan.payout_maps.back().grid.nx, 75);
   ASSERT_EQ(plan.goals.goals.size(), 3u);
@@ -60,55 +67,55 @@ TEST_F(TrackingPlannerTest, PlanProducesMapsGoalsAndWaypointsForThreeUuvs) {
     EXPECT_TRUE(plan.paths[j].reached_goal_by_policy) << j;
     ASSERT_FALSE(plan.paths[j].waypoints_m.empty());
     EXPECT_NEAR((plan.paths[j].waypoints_m.back() - plan.goals.goals[j].position_m).norm(), 0.0, 1e-9);
-    EXPECT_LT((plan.paths[j].waypoints_m.front() - request_.uuv_positions_m[j]).norm(), 2.0 * 40.0 * std::sqrt(2.0));
+    EXPECT_LT((plan.paths[j].waypoints_m.front() - request_.uuv_positions[j]).norm(), 2.0 * 40.0 * std::sqrt(2.0));
   }
-  EXPECT_FALSE(planner.needsReplan(1000.0, request_.estimate).any());
+  EXPECT_FALSE(planner.needsReplan(1000.0, request_.target).any());
 }
 
-TEST_F(TrackingPlannerTest, SameSeedSameWaypoints) {
-  auto a = makePlanner();
-  auto b = makePlanner();
+TEST_F(PlanStepTest, SameSeedSameWaypoints) {
+  auto a = build();
+  auto b = build();
   std::mt19937_64 ra(9);
   std::mt19937_64 rb(9);
-  const auto pa = a.plan(request_, ra);
-  const auto pb = b.plan(request_, rb);
+  const auto pa = plan(a, request_, ra);
+  const auto pb = plan(b, request_, rb);
   for (std::size_t j = 0; j < 3; ++j) {
     EXPECT_EQ(pa.paths[j].waypoints_m, pb.paths[j].waypoints_m);
   }
 }
 
-TEST_F(TrackingPlannerTest, UsesSuppliedParticleFilterLevels) {
-  auto planner = makePlanner();
-  request_.levels = planner.predictLevels(request_.estimate, request_.time_s);
-  for (auto& l : request_.levels) {
+TEST_F(PlanStepTest, UsesSuppliedParticleFilterLevels) {
+  auto planner = build();
+  auto levels = planner.predictLevels(request_.target, request_.t_s);
+  for (auto& l : levels) {
     l.position_m += Eigen::Vector2d(0.0, 200.0);  // a PF prediction that differs from CV
   }
   std::mt19937_64 rng(3);
-  const auto& plan = planner.plan(request_, rng);
-  EXPECT_NEAR((plan.payout_maps.back().target_m - request_.levels.back().position_m).norm(), 0.0, 1e-12);
-  request_.levels.pop_back();
-  EXPECT_THROW(planner.plan(request_, rng), std::invalid_argument);
+  const auto& p = plan(planner, request_, rng, levels);
+  EXPECT_NEAR((p.payout_maps.back().target_m - levels.back().position_m).norm(), 0.0, 1e-12);
+  levels.pop_back();
+  EXPECT_THROW(plan(planner, request_, rng, levels), std::invalid_argument);
   // The failed request left the previous plan in place.
   EXPECT_TRUE(planner.hasPlan());
-  EXPECT_EQ(planner.lastPlan().levels.size(), 7u);
+  EXPECT_EQ(planner.lastPlan()->levels.size(), 7u);
 }
 
-TEST_F(TrackingPlannerTest, BadRequestsAreRejected) {
-  auto planner = makePlanner();
+TEST_F(PlanStepTest, BadRequestsAreRejected) {
+  auto planner = build();
   std::mt19937_64 rng(1);
   auto r = request_;
-  r.uuv_positions_m.clear();
-  EXPECT_THROW(planner.plan(r, rng), std::invalid_argument);
+  r.uuv_positions.clear();
+  EXPECT_THROW(plan(planner, r, rng), std::invalid_argument);
   r = request_;
-  r.estimate.speed_mps = NAN;
-  EXPECT_THROW(planner.plan(r, rng), std::invalid_argument);
+  r.target.speed_mps = NAN;
+  EXPECT_THROW(plan(planner, r, rng), std::invalid_argument);
   r = request_;
-  r.uuv_positions_m[1].y() = INFINITY;
-  EXPECT_THROW(planner.plan(r, rng), std::invalid_argument);
+  r.uuv_positions[1].y() = INFINITY;
+  EXPECT_THROW(plan(planner, r, rng), std::invalid_argument);
   EXPECT_FALSE(planner.hasPlan());
-  EXPECT_THROW(planner.lastPlan(), std::logic_error);
+  EXPECT_EQ(planner.lastPlan(), nullptr);
   cfg_.replan.speed_change_fraction = 0.0;
-  EXPECT_THROW(makePlanner(), std::invalid_argument);
+  EXPECT_THROW(build(), std::invalid_argument);
 }
 
 // --- replanning triggers (Table 5.1), each exactly at its threshold and not just below ---
@@ -116,15 +123,15 @@ TEST_F(TrackingPlannerTest, BadRequestsAreRejected) {
 class ReplanTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    ref_.position_m = Eigen::Vector2d(0.0, 0.0);
+    ref_.position = Eigen::Vector2d(0.0, 0.0);
     ref_.speed_mps = 1.0;
     ref_.heading_rad = 10.0 * kDeg;
   }
-  tp::ReplanDecision eval(const tp::TargetEstimate& cur, double t = 0.0) const {
+  tp::ReplanDecision eval(const tp::TrackerState& cur, double t = 0.0) const {
     return tp::evaluateReplan(cfg_, ref_, 0.0, cur, t, ts_, 7);
   }
   tp::ReplanConfig cfg_;
-  tp::TargetEstimate ref_;
+  tp::TrackerState ref_;
   double ts_ = 40.0 / (2.0 * 0.5144);
 };
 
@@ -190,32 +197,32 @@ TEST_F(ReplanTest, TimeTriggerAfterLevelNMinus2TimesTs) {
 }
 
 TEST_F(ReplanTest, PlannerReportsTriggersAgainstItsLastPlan) {
-  tp::TrackingPlannerConfig cfg;
-  tp::TrackingPlanner planner(cfg, tp::test::prismSnr(85.0), tp::test::saturatingPayout());
+  tp::CollaborativeQLearningConfig cfg;
+  tp::CollaborativeQLearningPlanner planner(cfg, tp::test::saturatingPayout());
   EXPECT_NEAR(planner.replanTimeLimit(), 5.0 * planner.cellCrossingTime(), 1e-12);
   tp::TeamPlanRequest req;
-  req.time_s = 50.0;
-  req.uuv_positions_m = {{0, 0}, {0, 1000}, {1000, 0}};
-  req.estimate = ref_;
-  req.estimate.position_m = Eigen::Vector2d(500, 500);
+  req.t_s = 50.0;
+  req.uuv_positions = {{0, 0}, {0, 1000}, {1000, 0}};
+  req.target = ref_;
+  req.target.position = Eigen::Vector2d(500, 500);
   std::mt19937_64 rng(2);
-  planner.plan(req, rng);
-  auto cur = req.estimate;
+  planner.makePlan(req, {}, tp::test::prismSnr(85.0), rng);
+  auto cur = req.target;
   cur.speed_mps = 1.2;
   cur.heading_rad += 36.0 * kDeg;
   const auto d = planner.needsReplan(50.0 + planner.replanTimeLimit(), cur);
   EXPECT_TRUE(d.speed && d.heading && d.time);
   EXPECT_FALSE(d.no_plan);
   EXPECT_EQ(d.describe(), "speed,heading,time");
-  EXPECT_FALSE(planner.needsReplan(50.0 + planner.replanTimeLimit() - 0.01, req.estimate).any());
-  planner.reset();
+  EXPECT_FALSE(planner.needsReplan(50.0 + planner.replanTimeLimit() - 0.01, req.target).any());
+  planner.reset(0);
   EXPECT_EQ(planner.needsReplan(0.0, cur).describe(), "no_plan");
 }
 
 #ifdef TRACKING_PLANNER_TEST_REAL_MODELS
 // Integration with the project's sonar equation (Eq. 5.3) and search_planner's single-pass
 // payout I*(1) (Eq. 4.24/4.30).
-TEST(TrackingPlannerRealModels, BroadsideGoalsWithSonarEquationAndEq424Payout) {
+TEST(PlanStepRealModels, BroadsideGoalsWithSonarEquationAndEq424Payout) {
   tp::AcousticConfig ac;
   ac.noise_level_db = 85.0;
   ac.spreading = tp::Spreading::kSpherical;
@@ -230,16 +237,16 @@ TEST(TrackingPlannerRealModels, BroadsideGoalsWithSonarEquationAndEq424Payout) {
   };
   // Thesis reference value (thesis-notes.md): I*(1) = 0.3428 bits at SNR 3, prior 0.5.
   EXPECT_NEAR(payout(3.0, 0.5), 0.3428, 2e-3);
-  tp::TrackingPlannerConfig cfg;
-  tp::TrackingPlanner planner(cfg, snr, payout);
+  tp::CollaborativeQLearningConfig cfg;
+  tp::CollaborativeQLearningPlanner planner(cfg, payout);
   tp::TeamPlanRequest req;
-  req.time_s = 0.0;
-  req.uuv_positions_m = {{700, 700}, {700, 2700}, {2000, 2000}};
-  req.estimate.position_m = Eigen::Vector2d(1000.0, 1500.0);
-  req.estimate.speed_mps = 1.0;
-  req.estimate.heading_rad = 0.0;
+  req.t_s = 0.0;
+  req.uuv_positions = {{700, 700}, {700, 2700}, {2000, 2000}};
+  req.target.position = Eigen::Vector2d(1000.0, 1500.0);
+  req.target.speed_mps = 1.0;
+  req.target.heading_rad = 0.0;
   std::mt19937_64 rng(11);
-  const auto& plan = planner.plan(req, rng);
+  const auto& plan = planner.makePlan(req, {}, snr, rng);
   const auto& m = plan.payout_maps.back();
   const tp::CellIndex c{37, 37};
   EXPECT_GT(m.at({c.ix, c.iy + 10}), m.at({c.ix + 10, c.iy}));  // broadside > bow at 400 m
