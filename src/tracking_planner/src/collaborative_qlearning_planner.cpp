@@ -25,15 +25,6 @@ void require(bool ok, const std::string& what) {
   if (!ok) bad(what);
 }
 
-template <typename T>
-T read(const YAML::Node& n, const std::string& key) {
-  try {
-    return n.as<T>();
-  } catch (const YAML::Exception& e) {
-    bad("planner." + key + ": bad value (" + e.what() + ")");
-  }
-}
-
 bool finite(const Eigen::Vector2d& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
 void validateEstimate(const TrackerState& e, const std::string& name) {
@@ -192,76 +183,102 @@ std::vector<Eigen::Vector2d> shortcutPath(const Eigen::Vector2d& start_m,
   return out;
 }
 
-// One flat table of key -> field reads (Table 5.1, then the project's choices): long, not complex.
+namespace {
+
+// A key of the `planner:` section and the field it sets; `unit` converts the section's value
+// to the field's (percent -> fraction, deg -> rad).
+struct PlannerKey {
+  enum class Unit { kSame, kPercent, kDegrees };
+  const char* key;
+  double* real = nullptr;
+  int* integer = nullptr;
+  bool* boolean = nullptr;
+  Unit unit = Unit::kSame;
+};
+
+// One flat table of key -> field (Table 5.1, then the project's choices): long, not complex.
+std::vector<PlannerKey> plannerKeys(CollaborativeQLearningConfig& c) {
+  using U = PlannerKey::Unit;
+  auto& la = c.lookahead;
+  auto& q = c.qlearning;
+  auto& g = c.goals;
+  auto& r = c.replan;
+  return {
+      // Table 5.1
+      {"max_lookahead", nullptr, &la.num_levels},
+      {"payout_map_m", &la.map_size_m},
+      {"cell_m", &la.cell_size_m},
+      {"gamma", &q.gamma},
+      {"reward_gain", &q.reward_gain},
+      {"epsilon", &q.epsilon},
+      {"alpha", &q.alpha},
+      {"velocity_change_pct", &r.speed_change_fraction, nullptr, nullptr, U::kPercent},
+      {"heading_change_pct", &r.heading_change_fraction, nullptr, nullptr, U::kPercent},
+      // project choices
+      {"time_limit_levels", nullptr, &r.time_limit_levels},
+      {"heading_full_scale_deg", &r.heading_full_scale_rad, nullptr, nullptr, U::kDegrees},
+      {"standoff_m", &la.standoff_radius_m},
+      {"prior", &la.prior},
+      {"particles_per_level", nullptr, &la.particles_per_level},
+      {"min_goal_spacing_m", &g.min_goal_spacing_m},
+      {"min_bearing_separation_deg", &g.min_bearing_separation_rad, nullptr, nullptr, U::kDegrees},
+      {"progress_reward_bits", &q.progress_reward_bits},
+      {"forbid_standoff", nullptr, nullptr, &q.forbid_standoff},
+      {"max_episodes", nullptr, &q.max_episodes},
+      {"use_filter_levels", nullptr, nullptr, &c.use_filter_levels},
+      {"require_initialized_target", nullptr, nullptr, &c.require_initialized_target},
+      {"remove_collinear_waypoints", nullptr, nullptr, &c.remove_collinear_waypoints},
+      {"shortcut_paths", nullptr, nullptr, &c.shortcut_paths},
+  };
+}
+
+double fromSection(double v, PlannerKey::Unit u) {
+  if (u == PlannerKey::Unit::kPercent) return v / 100.0;
+  if (u == PlannerKey::Unit::kDegrees) return v * kDeg;
+  return v;
+}
+
+double toSection(double v, PlannerKey::Unit u) {
+  if (u == PlannerKey::Unit::kPercent) return v * 100.0;
+  if (u == PlannerKey::Unit::kDegrees) return v / kDeg;
+  return v;
+}
+
+template <typename T>
+T readKey(const YAML::Node& n, const std::string& where, const std::string& key) {
+  try {
+    return n.as<T>();
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(where + "." + key + ": bad value (" + e.what() + ")");
+  }
+}
+
+}  // namespace
+
+void applyPlannerSection(const YAML::Node& section, CollaborativeQLearningConfig& config, const std::string& where) {
+  if (!section || section.IsNull()) return;
+  if (!section.IsMap()) throw std::invalid_argument(where + ": the planner section must be a map");
+  std::vector<PlannerKey> keys = plannerKeys(config);
+  for (const auto& kv : section) {
+    const std::string k = kv.first.as<std::string>();
+    const auto it = std::find_if(keys.begin(), keys.end(), [&k](const PlannerKey& p) { return k == p.key; });
+    if (it == keys.end()) throw std::invalid_argument(where + ": unknown key '" + where + "." + k + "'");
+    if (it->real != nullptr) *it->real = fromSection(readKey<double>(kv.second, where, k), it->unit);
+    if (it->integer != nullptr) *it->integer = readKey<int>(kv.second, where, k);
+    if (it->boolean != nullptr) *it->boolean = readKey<bool>(kv.second, where, k);
+    if (k == "prior") config.prior_from_mission = false;
+  }
+}
+
 CollaborativeQLearningConfig collaborativeQLearningConfigFromYaml(const std::string& planner_yaml) {
   CollaborativeQLearningConfig c;
-  if (planner_yaml.empty()) return c;
   YAML::Node root;
   try {
     root = YAML::Load(planner_yaml);
   } catch (const YAML::Exception& e) {
     bad(std::string("planner section is not valid YAML (") + e.what() + ")");
   }
-  if (root.IsNull()) return c;
-  if (!root.IsMap()) bad("planner section must be a map");
-  auto& la = c.lookahead;
-  auto& q = c.qlearning;
-  auto& g = c.goals;
-  auto& r = c.replan;
-  for (const auto& kv : root) {
-    const std::string k = kv.first.as<std::string>();
-    const YAML::Node& v = kv.second;
-    // Table 5.1
-    if (k == "max_lookahead")
-      la.num_levels = read<int>(v, k);
-    else if (k == "payout_map_m")
-      la.map_size_m = read<double>(v, k);
-    else if (k == "cell_m")
-      la.cell_size_m = read<double>(v, k);
-    else if (k == "gamma")
-      q.gamma = read<double>(v, k);
-    else if (k == "reward_gain")
-      q.reward_gain = read<double>(v, k);
-    else if (k == "epsilon")
-      q.epsilon = read<double>(v, k);
-    else if (k == "alpha")
-      q.alpha = read<double>(v, k);
-    else if (k == "velocity_change_pct")
-      r.speed_change_fraction = read<double>(v, k) / 100.0;
-    else if (k == "heading_change_pct")
-      r.heading_change_fraction = read<double>(v, k) / 100.0;
-    // project choices
-    else if (k == "time_limit_levels")
-      r.time_limit_levels = read<int>(v, k);
-    else if (k == "heading_full_scale_deg")
-      r.heading_full_scale_rad = read<double>(v, k) * kDeg;
-    else if (k == "standoff_m")
-      la.standoff_radius_m = read<double>(v, k);
-    else if (k == "prior")
-      la.prior = read<double>(v, k);
-    else if (k == "particles_per_level")
-      la.particles_per_level = read<int>(v, k);
-    else if (k == "min_goal_spacing_m")
-      g.min_goal_spacing_m = read<double>(v, k);
-    else if (k == "min_bearing_separation_deg")
-      g.min_bearing_separation_rad = read<double>(v, k) * kDeg;
-    else if (k == "progress_reward_bits")
-      q.progress_reward_bits = read<double>(v, k);
-    else if (k == "forbid_standoff")
-      q.forbid_standoff = read<bool>(v, k);
-    else if (k == "max_episodes")
-      q.max_episodes = read<int>(v, k);
-    else if (k == "use_filter_levels")
-      c.use_filter_levels = read<bool>(v, k);
-    else if (k == "require_initialized_target")
-      c.require_initialized_target = read<bool>(v, k);
-    else if (k == "remove_collinear_waypoints")
-      c.remove_collinear_waypoints = read<bool>(v, k);
-    else if (k == "shortcut_paths")
-      c.shortcut_paths = read<bool>(v, k);
-    else
-      bad("unknown key 'planner." + k + "'");
-  }
+  applyPlannerSection(root, c, "planner");
   try {
     c.validate();
   } catch (const std::invalid_argument& e) {
@@ -270,19 +287,36 @@ CollaborativeQLearningConfig collaborativeQLearningConfigFromYaml(const std::str
   return c;
 }
 
+std::vector<PlannerSectionValue> plannerSectionValues(const CollaborativeQLearningConfig& config) {
+  CollaborativeQLearningConfig c = config;  // plannerKeys points into a config it may write
+  std::vector<PlannerSectionValue> out;
+  for (const PlannerKey& k : plannerKeys(c)) {
+    if (std::string(k.key) == "prior" && c.prior_from_mission) continue;
+    PlannerSectionValue v;
+    v.key = k.key;
+    if (k.real != nullptr) {
+      v.kind = PlannerSectionValue::Kind::kReal;
+      v.value = toSection(*k.real, k.unit);
+    } else if (k.integer != nullptr) {
+      v.kind = PlannerSectionValue::Kind::kInteger;
+      v.value = *k.integer;
+    } else {
+      v.kind = PlannerSectionValue::Kind::kBoolean;
+      v.value = *k.boolean ? 1.0 : 0.0;
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
 CollaborativeQLearningConfig plannerConfigForMission(const TrackingMissionConfig& mission) {
-  CollaborativeQLearningConfig c = collaborativeQLearningConfigFromYaml(mission.planner_yaml);
+  CollaborativeQLearningConfig c = mission.planner_config;
   // ts = cell / UUV speed uses the mission's UUV speed (Sec. 5.1.3); 0 = stationary UUVs,
   // for which the Table 5.1 2 kn default is kept (the planner is then never asked to move).
   if (mission.uuv_speed_mps > 0.0) c.lookahead.uuv_speed_mps = mission.uuv_speed_mps;
   // The payout is the same information measure as the detector's operating point.
-  c.lookahead.prior = mission.detection_prior;
+  if (c.prior_from_mission) c.lookahead.prior = mission.detection_prior;
   c.detection_dof = mission.detection_dof;
-  // A `prior` key in the planner section still wins over the mission's detection prior.
-  if (!mission.planner_yaml.empty()) {
-    const YAML::Node root = YAML::Load(mission.planner_yaml);
-    if (root.IsMap() && root["prior"]) c.lookahead.prior = root["prior"].as<double>();
-  }
   try {
     c.validate();
   } catch (const std::invalid_argument& e) {

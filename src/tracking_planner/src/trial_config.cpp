@@ -187,7 +187,7 @@ void applyPcrlb(const YAML::Node& n, PcrlbConfig& c, const std::string& w) {
 }
 
 /** Apply a `defaults`/`overrides` map (sections mission, acoustics, ...). */
-void applySections(const YAML::Node& n, TrackingMissionConfig& c, YAML::Node& planner, const std::string& w) {
+void applySections(const YAML::Node& n, TrackingMissionConfig& c, const std::string& w) {
   if (!n) return;
   checkKeys(n, w, {"mission", "acoustics", "channel", "tracker", "pcrlb", "planner"});
   applyMission(n["mission"], c, w + ".mission");
@@ -197,7 +197,7 @@ void applySections(const YAML::Node& n, TrackingMissionConfig& c, YAML::Node& pl
   applyPcrlb(n["pcrlb"], c.pcrlb, w + ".pcrlb");
   if (n["planner"]) {
     if (!n["planner"].IsMap()) fail(w + ".planner", "expected a map");
-    for (const auto& kv : n["planner"]) planner[kv.first.as<std::string>()] = YAML::Clone(kv.second);
+    applyPlannerSection(n["planner"], c.planner_config, w + ".planner");
   }
 }
 
@@ -348,9 +348,13 @@ std::string dumpMissionConfig(const TrackingMissionConfig& c) {
   d.real("prior_position_sigma_m", c.pcrlb.prior_position_sigma_m);
   d.real("prior_velocity_sigma_mps", c.pcrlb.prior_velocity_sigma_mps);
   d.end();
-  // the planner's own section, as the trials file gave it (the planner validates it)
-  const YAML::Node planner = c.planner_yaml.empty() ? YAML::Node(YAML::NodeType::Map) : YAML::Load(c.planner_yaml);
-  d.em << YAML::Key << "planner" << YAML::Value << (planner.IsMap() ? planner : YAML::Node(YAML::NodeType::Map));
+  d.begin("planner");  // every key of the section, in its units (pct, deg)
+  for (const PlannerSectionValue& v : plannerSectionValues(c.planner_config)) {
+    if (v.kind == PlannerSectionValue::Kind::kReal) d.real(v.key.c_str(), v.value);
+    if (v.kind == PlannerSectionValue::Kind::kInteger) d.integer(v.key.c_str(), std::llround(v.value));
+    if (v.kind == PlannerSectionValue::Kind::kBoolean) d.boolean(v.key.c_str(), v.value != 0.0);
+  }
+  d.end();
   d.em << YAML::EndMap;
   return d.em.c_str();
 }
@@ -370,6 +374,7 @@ void TrackingMissionConfig::validate() const {
   tracker.validate();
   pcrlb.validate();
   trajectory.validate();
+  planner_config.validate();  // the section alone; plannerConfigForMission checks it with the mission's values
   if (!(target_speed_mps > 0.0)) fail(w, "target_speed must be > 0");
   if (!(uuv_speed_mps >= 0.0)) fail(w, "uuv_speed must be >= 0");
   if (sensor_positions.empty()) fail(w, "no sensor (beacon/UUV) positions");
@@ -483,12 +488,7 @@ TrialSet loadTrialsChain(const std::string& trials_file, std::vector<std::string
           applyAcoustics(env_over[t.environment_name], t.base.acoustics,
                          trials_file + ": environment_overrides." + t.environment_name);
         }
-        YAML::Node planner = YAML::Load(t.base.planner_yaml);
-        if (!planner.IsMap()) planner = YAML::Node(YAML::NodeType::Map);
-        applySections(root["overrides"], t.base, planner, trials_file + ": overrides");
-        YAML::Emitter em;
-        em << planner;
-        t.base.planner_yaml = em.c_str();
+        applySections(root["overrides"], t.base, trials_file + ": overrides");
         try {
           t.base.validate();
         } catch (const std::invalid_argument& e) {
@@ -520,9 +520,8 @@ TrialSet loadTrialsChain(const std::string& trials_file, std::vector<std::string
   }
 
   TrackingMissionConfig defaults;
-  YAML::Node planner_defaults(YAML::NodeType::Map);
   defaults.boundary.vertices = points(w["boundary"], world + ": boundary");
-  applySections(w["defaults"], defaults, planner_defaults, world + ": defaults");
+  applySections(w["defaults"], defaults, world + ": defaults");
 
   const YAML::Node trials = root["trials"];
   if (!trials || !trials.IsSequence()) fail(trials_file, "`trials` must be a list");
@@ -547,7 +546,6 @@ TrialSet loadTrialsChain(const std::string& trials_file, std::vector<std::string
     get(t, "target_speed_kn", spec.target_speed_kn, where);
     get(t, "uuv_speed_kn", spec.uuv_speed_kn, where);
     TrackingMissionConfig c = defaults;
-    YAML::Node planner = YAML::Clone(planner_defaults);
     c.trial_id = spec.id;
     get(t, "description", c.description, where);
     const YAML::Node conf = w["configurations"][spec.configuration_name];
@@ -575,15 +573,12 @@ TrialSet loadTrialsChain(const std::string& trials_file, std::vector<std::string
       get(t["thesis"], "uuv_rmse_m", spec.thesis.uuv_rmse_m, wt);
       get(t["thesis"], "one_way_snr_6km_db", spec.thesis.one_way_snr_6km_db, wt);
     }
-    applySections(root["overrides"], c, planner, trials_file + ": overrides");
-    applySections(t["overrides"], c, planner, where + ".overrides");
+    applySections(root["overrides"], c, trials_file + ": overrides");
+    applySections(t["overrides"], c, where + ".overrides");
     if (!(spec.target_speed_kn > 0.0)) fail(where, "target_speed_kn must be > 0");
     if (!(spec.uuv_speed_kn >= 0.0)) fail(where, "uuv_speed_kn must be >= 0");
     c.target_speed_mps = spec.target_speed_kn * kKnotMps;
     c.uuv_speed_mps = spec.uuv_speed_kn * kKnotMps;
-    YAML::Emitter em;
-    em << planner;
-    c.planner_yaml = em.c_str();
     try {
       c.validate();
     } catch (const std::invalid_argument& e) {

@@ -3,6 +3,7 @@
 #include "tracking_planner/collaborative_qlearning_planner.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -347,6 +348,26 @@ TEST(PlannerConfig, MissionTrial1GivesTheQLearningPlannerWithTable51) {
   ASSERT_NE(p, nullptr);
   EXPECT_EQ(p->name(), "qlearning");
   EXPECT_NE(dynamic_cast<tp::CollaborativeQLearningPlanner*>(p.get()), nullptr);
+}
+
+// The loader parses the `planner:` section once into the mission's struct; the payout prior
+// follows the mission's detection prior unless the section set `prior`.
+TEST(PlannerConfig, PriorFollowsTheMissionUnlessTheSectionSetsIt) {
+  const tp::TrialSet set = tp::loadTrials(tp::defaultConfigDir() + "/trials.yaml");
+  tp::TrackingMissionConfig m = set.byId(1).forSolution(tp::Solution::kUuv);
+  EXPECT_TRUE(m.planner_config.prior_from_mission);
+  EXPECT_DOUBLE_EQ(m.planner_config.replan.heading_full_scale_rad, 57.29578 * kDeg);  // bedford_basin.yaml
+  m.detection_prior = 0.3;
+  EXPECT_DOUBLE_EQ(tp::plannerConfigForMission(m).lookahead.prior, 0.3);
+  tp::applyPlannerSection(YAML::Load("{prior: 0.2}"), m.planner_config, "planner");
+  EXPECT_FALSE(m.planner_config.prior_from_mission);
+  EXPECT_DOUBLE_EQ(tp::plannerConfigForMission(m).lookahead.prior, 0.2);
+  try {
+    tp::applyPlannerSection(YAML::Load("{gama: 0.5}"), m.planner_config, "trials.yaml: overrides.planner");
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("overrides.planner.gama"), std::string::npos) << e.what();
+  }
 }
 
 // Inside the engine: the UUVs follow the plans towards the target (trial 1, first 400 s).

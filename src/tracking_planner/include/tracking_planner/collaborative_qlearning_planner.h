@@ -34,6 +34,10 @@
 #include "tracking_planner/planners.h"
 #include "vehicle_sims/angles.h"
 
+namespace YAML {
+class Node;
+}  // namespace YAML
+
 namespace tracking_planner {
 
 struct TrackingMissionConfig;
@@ -122,14 +126,19 @@ struct CollaborativeQLearningConfig {
    * measured effect. false = the cell-centre waypoints of Algorithm 3 unchanged.
    */
   bool shortcut_paths = true;
+  /**
+   * The payout's prior (lookahead.prior) is the mission's detection prior
+   * (TrackingMissionConfig::detection_prior, the same information measure as the detector's
+   * operating point); false once a `planner:` section set `prior`.
+   */
+  bool prior_from_mission = true;
   /** Throws std::invalid_argument naming the bad field. */
   void validate() const;
 };
 
 /**
- * Planner config from a mission: Table 5.1 defaults, overridden by the keys of the raw
- * `planner:` YAML section (TrackingMissionConfig::planner_yaml) and by the mission's UUV speed,
- * detection prior and detection_dof. Recognised `planner:` keys (all optional):
+ * Applies a `planner:` YAML map onto @p config (the trials loader calls it once per layer:
+ * world defaults, trials-file overrides, trial overrides). Keys (all optional):
  *   max_lookahead (L_N), payout_map_m, cell_m, gamma, reward_gain, epsilon, alpha,
  *   velocity_change_pct, heading_change_pct (Table 5.1);
  *   time_limit_levels, heading_full_scale_deg, standoff_m, prior, particles_per_level,
@@ -137,13 +146,38 @@ struct CollaborativeQLearningConfig {
  *   max_episodes, use_filter_levels, require_initialized_target, remove_collinear_waypoints,
  *   shortcut_paths
  *   (project choices, see docs/fidelity/tracking_planner.md ("qlearning" planner section)).
- * @throws std::invalid_argument naming the key for an unknown key, a malformed value, or a
- *         value failing validation.
+ * A `prior` key clears prior_from_mission. Does not validate (call validate() once every
+ * layer is applied).
+ * @param where the section's name in messages (e.g. "trials.yaml: overrides.planner")
+ * @throws std::invalid_argument naming the key for an unknown key or a malformed value, or
+ *         when @p section is not a map.
+ */
+void applyPlannerSection(const YAML::Node& section, CollaborativeQLearningConfig& config, const std::string& where);
+
+/** A config from a `planner:` YAML map text (empty text = all defaults), validated. */
+CollaborativeQLearningConfig collaborativeQLearningConfigFromYaml(const std::string& planner_yaml);
+
+/** One key of the `planner:` section with its value in the section's units (pct, deg). */
+struct PlannerSectionValue {
+  enum class Kind { kInteger, kReal, kBoolean };
+  std::string key;
+  Kind kind = Kind::kReal;
+  double value = 0.0;
+};
+
+/**
+ * The `planner:` section that applyPlannerSection reads back to @p config: every key, `prior`
+ * only when the section set it (prior_from_mission false).
+ */
+std::vector<PlannerSectionValue> plannerSectionValues(const CollaborativeQLearningConfig& config);
+
+/**
+ * The planner config of a mission: TrackingMissionConfig::planner_config with the mission's UUV
+ * speed (ts = cell / speed, Sec. 5.1.3; a stationary mission keeps the 2 kn default), its
+ * detection_dof and, unless the section set `prior`, its detection prior.
+ * @throws std::invalid_argument naming the field when the result fails validation.
  */
 CollaborativeQLearningConfig plannerConfigForMission(const TrackingMissionConfig& mission);
-
-/** Same from a raw `planner:` YAML map text (empty text = all defaults). */
-CollaborativeQLearningConfig collaborativeQLearningConfigFromYaml(const std::string& planner_yaml);
 
 /** The collaborative Q-learning team planner ("qlearning"). Not thread-safe; one per mission. */
 class CollaborativeQLearningPlanner : public TrackingPlanner {

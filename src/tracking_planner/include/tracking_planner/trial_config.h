@@ -18,6 +18,7 @@
 #include "tracking_planner/acoustic_channel.h"
 #include "tracking_planner/config_paths.h"  // defaultConfigDir(): the shipped trials
 #include "tracking_planner/acoustics.h"
+#include "tracking_planner/collaborative_qlearning_planner.h"
 #include "tracking_planner/pcrlb.h"
 #include "tracking_planner/target_tracker.h"
 #include "tracking_planner/trial_world.h"
@@ -60,7 +61,9 @@ struct TrackingMissionConfig {
   /** Planner name (makePlanner) used for Solution::kUuv; YAML key `mission.policy` (the key keeps
    *  its name so that existing trials files stay valid). */
   std::string planner = "stationary";
-  std::string planner_yaml;  ///< raw `planner:` section for the planner
+  /** The `planner:` section (defaults = Table 5.1), parsed once by the loader; the planner
+   *  applies the mission's speed, prior and dof to it (plannerConfigForMission). */
+  CollaborativeQLearningConfig planner_config;
   void validate() const;
 };
 
