@@ -248,9 +248,9 @@ class Dump {
 
 }  // namespace
 
-std::string dumpMissionConfig(const TrackingMissionConfig& c) {
-  Dump d;
-  d.em << YAML::BeginMap;
+namespace {
+
+void dumpTrial(Dump& d, const TrackingMissionConfig& c) {
   d.begin("trial");
   d.integer("id", c.trial_id);
   d.text("solution", toString(c.solution));
@@ -268,6 +268,9 @@ std::string dumpMissionConfig(const TrackingMissionConfig& c) {
   d.real("end_x_m", c.trajectory.end_x_m);
   d.end();
   d.end();
+}
+
+void dumpMission(Dump& d, const TrackingMissionConfig& c) {
   d.begin("mission");
   d.real("ping_period_s", c.ping_period_s);
   d.real("first_ping_s", c.first_ping_s);
@@ -282,7 +285,9 @@ std::string dumpMissionConfig(const TrackingMissionConfig& c) {
   d.integer("lost_sensor", c.lost_sensor);
   if (std::isfinite(c.lost_at_s)) d.real("lost_at_s", c.lost_at_s);  // never lost: no time (a file cannot say inf)
   d.end();
-  const AcousticConfig& a = c.acoustics;
+}
+
+void dumpAcoustics(Dump& d, const AcousticConfig& a) {
   d.begin("acoustics");
   d.real("frequency_khz", a.frequency_khz);
   d.real("power_w", a.power_w);
@@ -302,14 +307,19 @@ std::string dumpMissionConfig(const TrackingMissionConfig& c) {
   d.real("broadside_ts_db", a.target.broadside_ts_db);
   d.end();
   d.end();
+}
+
+void dumpChannel(Dump& d, const ChannelConfig& c) {
   d.begin("channel");
-  d.real("sound_speed_mps", c.channel.sound_speed_mps);
-  d.real("range_sigma_m", c.channel.range_sigma_m);
-  d.real("max_range_m", c.channel.max_range_m);
-  d.real("comm_snr_threshold_db", c.channel.comm_snr_threshold_db);
-  d.real("modem_latency_s", c.channel.modem_latency_s);
+  d.real("sound_speed_mps", c.sound_speed_mps);
+  d.real("range_sigma_m", c.range_sigma_m);
+  d.real("max_range_m", c.max_range_m);
+  d.real("comm_snr_threshold_db", c.comm_snr_threshold_db);
+  d.real("modem_latency_s", c.modem_latency_s);
   d.end();
-  const TrackerConfig& t = c.tracker;
+}
+
+void dumpTracker(Dump& d, const TrackerConfig& t) {
   d.begin("tracker");
   d.text("mode", toString(t.mode));
   d.integer("expected_reports", t.expected_reports);
@@ -343,18 +353,38 @@ std::string dumpMissionConfig(const TrackingMissionConfig& c) {
   d.real("outlier_extent_m", t.filter.outlier_extent_m);
   d.end();
   d.end();
+}
+
+void dumpPcrlb(Dump& d, const PcrlbConfig& c) {
   d.begin("pcrlb");
-  d.real("accel_psd_m2_s3", c.pcrlb.accel_psd_m2_s3);
-  d.real("prior_position_sigma_m", c.pcrlb.prior_position_sigma_m);
-  d.real("prior_velocity_sigma_mps", c.pcrlb.prior_velocity_sigma_mps);
+  d.real("accel_psd_m2_s3", c.accel_psd_m2_s3);
+  d.real("prior_position_sigma_m", c.prior_position_sigma_m);
+  d.real("prior_velocity_sigma_mps", c.prior_velocity_sigma_mps);
   d.end();
+}
+
+void dumpPlanner(Dump& d, const CollaborativeQLearningConfig& c) {
   d.begin("planner");  // every key of the section, in its units (pct, deg)
-  for (const PlannerSectionValue& v : plannerSectionValues(c.planner_config)) {
+  for (const PlannerSectionValue& v : plannerSectionValues(c)) {
     if (v.kind == PlannerSectionValue::Kind::kReal) d.real(v.key.c_str(), v.value);
     if (v.kind == PlannerSectionValue::Kind::kInteger) d.integer(v.key.c_str(), std::llround(v.value));
     if (v.kind == PlannerSectionValue::Kind::kBoolean) d.boolean(v.key.c_str(), v.value != 0.0);
   }
   d.end();
+}
+
+}  // namespace
+
+std::string dumpMissionConfig(const TrackingMissionConfig& c) {
+  Dump d;
+  d.em << YAML::BeginMap;
+  dumpTrial(d, c);
+  dumpMission(d, c);
+  dumpAcoustics(d, c.acoustics);
+  dumpChannel(d, c.channel);
+  dumpTracker(d, c.tracker);
+  dumpPcrlb(d, c.pcrlb);
+  dumpPlanner(d, c.planner_config);
   d.em << YAML::EndMap;
   return d.em.c_str();
 }
@@ -451,9 +481,9 @@ TrialSet loadTrials(const std::string& trials_file) {
 
 namespace {
 
-/** Loads one file of a `base:` chain; `chain` holds the canonical paths of the files that
- *  (transitively) import this one, so an include cycle is an error instead of a recursion. */
-TrialSet loadTrialsChain(const std::string& trials_file, std::vector<std::string>& chain) {
+/** Adds `trials_file` to the `base:` chain of the files that (transitively) import it; an
+ *  include cycle or a chain deeper than 16 files is an error instead of a recursion. */
+void enterChain(const std::string& trials_file, std::vector<std::string>& chain) {
   constexpr std::size_t kMaxBaseDepth = 16;
   std::error_code ec;
   const std::string canonical = std::filesystem::weakly_canonical(trials_file, ec).string();
@@ -468,56 +498,151 @@ TrialSet loadTrialsChain(const std::string& trials_file, std::vector<std::string
   if (chain.size() >= kMaxBaseDepth)
     fail(trials_file, "`base` chain deeper than " + std::to_string(kMaxBaseDepth) + " files");
   chain.push_back(key);
-  TrialSet set;
-  set.trials_file = trials_file;
+}
+
+/** `base: other.yaml` imports that file's world and trials; `environment_overrides` and the
+ *  top-level `overrides` then apply to every trial (e.g. a sensitivity variant of the table). */
+TrialSet loadBasedTrials(const YAML::Node& root, const std::string& trials_file, std::vector<std::string>& chain) {
+  std::string base = root["base"].as<std::string>();
+  if (base.empty() || base[0] != '/') base = dirOf(trials_file) + "/" + base;
+  TrialSet b = loadTrialsChain(base, chain);
+  if (root["trials"] || root["world"]) fail(trials_file, "`base` cannot be combined with `world`/`trials`");
+  const YAML::Node env_over = root["environment_overrides"];
+  if (env_over && !env_over.IsMap()) fail(trials_file + ": environment_overrides", "expected a map");
+  if (root["overrides"] || env_over) {
+    for (auto& t : b.trials) {
+      if (env_over && env_over[t.environment_name]) {
+        applyAcoustics(env_over[t.environment_name], t.base.acoustics,
+                       trials_file + ": environment_overrides." + t.environment_name);
+      }
+      applySections(root["overrides"], t.base, trials_file + ": overrides");
+      try {
+        t.base.validate();
+      } catch (const std::invalid_argument& e) {
+        fail(trials_file + ": overrides (trial " + std::to_string(t.id) + ")", e.what());
+      }
+    }
+  }
+  b.trials_file = trials_file;
+  return b;
+}
+
+/** The world file's `datum:` (required). */
+WorldDatum readDatum(const YAML::Node& w, const std::string& world) {
+  const YAML::Node d = w["datum"];
+  const std::string wd = world + ": datum";
+  if (!d) fail(world, "missing `datum` (latitude_deg, longitude_deg of the map origin, frame, x_bearing_deg)");
+  checkKeys(d, wd, {"latitude_deg", "longitude_deg", "altitude_m", "frame", "x_bearing_deg"});
+  if (!d["latitude_deg"] || !d["longitude_deg"]) fail(wd, "latitude_deg and longitude_deg are required");
+  WorldDatum datum;
+  get(d, "latitude_deg", datum.latitude_deg, wd);
+  get(d, "longitude_deg", datum.longitude_deg, wd);
+  get(d, "altitude_m", datum.altitude_m, wd);
+  get(d, "frame", datum.frame, wd);
+  get(d, "x_bearing_deg", datum.x_bearing_deg, wd);
+  datum.validate(wd);
+  return datum;
+}
+
+/** A trajectory of the world file's `trajectories:` (Table 5.3). */
+TrajectorySpec readTrajectory(const YAML::Node& traj, const std::string& name, const std::string& wt) {
+  checkKeys(traj, wt, {"start", "initial_heading_deg", "change_x_m", "heading_change_deg", "end_x_m"});
+  TrajectorySpec spec;
+  spec.name = name;
+  getVec2(traj, "start", spec.start, wt);
+  get(traj, "initial_heading_deg", spec.initial_heading_deg, wt);
+  get(traj, "change_x_m", spec.change_x_m, wt);
+  get(traj, "heading_change_deg", spec.heading_change_deg, wt);
+  get(traj, "end_x_m", spec.end_x_m, wt);
+  return spec;
+}
+
+/** A trial's `thesis:` reference values (NaN when not given). */
+ThesisReference readThesis(const YAML::Node& n, const std::string& wt) {
+  ThesisReference r;
+  if (!n) return r;
+  checkKeys(n, wt, {"lbl_rmse_m", "uuv_rmse_m", "one_way_snr_6km_db"});
+  get(n, "lbl_rmse_m", r.lbl_rmse_m, wt);
+  get(n, "uuv_rmse_m", r.uuv_rmse_m, wt);
+  get(n, "one_way_snr_6km_db", r.one_way_snr_6km_db, wt);
+  return r;
+}
+
+/** What a trial entry is read against: its file's root, the world file and its defaults. */
+struct TrialContext {
+  const YAML::Node& root;
+  const std::string& trials_file;
+  const YAML::Node& world;
+  const std::string& world_file;
+  const TrackingMissionConfig& defaults;
+};
+
+/** Entry `i` of `trials:` (its id added to `ids`, a duplicate is an error): its table row (configuration, trajectory, environment, speeds)
+ *  resolved in the world file, then the file's and the trial's overrides. */
+TrialSpec readTrial(const YAML::Node& t, std::size_t i, const TrialContext& x, std::set<int>& ids) {
+  std::string where = x.trials_file + ": trials[" + std::to_string(i) + "]";
+  checkKeys(t, where,
+            {"id", "configuration", "trajectory", "environment", "target_speed_kn", "uuv_speed_kn", "description",
+             "thesis", "overrides"});
+  TrialSpec spec;
+  if (!t["id"]) fail(where, "missing `id`");
+  get(t, "id", spec.id, where);
+  where += " (id " + std::to_string(spec.id) + ")";
+  if (!ids.insert(spec.id).second) fail(where, "duplicate id");
+  for (const char* k : {"configuration", "trajectory", "environment", "target_speed_kn", "uuv_speed_kn"}) {
+    if (!t[k]) fail(where, std::string("missing `") + k + "`");
+  }
+  get(t, "configuration", spec.configuration_name, where);
+  get(t, "trajectory", spec.trajectory_name, where);
+  get(t, "environment", spec.environment_name, where);
+  get(t, "target_speed_kn", spec.target_speed_kn, where);
+  get(t, "uuv_speed_kn", spec.uuv_speed_kn, where);
+  TrackingMissionConfig c = x.defaults;
+  c.trial_id = spec.id;
+  get(t, "description", c.description, where);
+  const YAML::Node conf = x.world["configurations"][spec.configuration_name];
+  if (!conf) fail(where, "unknown configuration '" + spec.configuration_name + "'");
+  c.sensor_positions = points(conf, x.world_file + ": configurations." + spec.configuration_name);
+  const YAML::Node traj = x.world["trajectories"][spec.trajectory_name];
+  if (!traj) fail(where, "unknown trajectory '" + spec.trajectory_name + "'");
+  c.trajectory =
+      readTrajectory(traj, spec.trajectory_name, x.world_file + ": trajectories." + spec.trajectory_name);
+  const YAML::Node env = x.world["environments"][spec.environment_name];
+  if (!env) fail(where, "unknown environment '" + spec.environment_name + "'");
+  applyAcoustics(env, c.acoustics, x.world_file + ": environments." + spec.environment_name);
+  spec.thesis = readThesis(t["thesis"], where + ".thesis");
+  applySections(x.root["overrides"], c, x.trials_file + ": overrides");
+  applySections(t["overrides"], c, where + ".overrides");
+  if (!(spec.target_speed_kn > 0.0)) fail(where, "target_speed_kn must be > 0");
+  if (!(spec.uuv_speed_kn >= 0.0)) fail(where, "uuv_speed_kn must be >= 0");
+  c.target_speed_mps = spec.target_speed_kn * kKnotMps;
+  c.uuv_speed_mps = spec.uuv_speed_kn * kKnotMps;
+  try {
+    c.validate();
+  } catch (const std::invalid_argument& e) {
+    fail(where, e.what());
+  }
+  spec.base = c;
+  return spec;
+}
+
+/** Loads one file of a `base:` chain (see enterChain). */
+TrialSet loadTrialsChain(const std::string& trials_file, std::vector<std::string>& chain) {
+  enterChain(trials_file, chain);
   const YAML::Node root = loadFile(trials_file);
   if (!root.IsMap()) fail(trials_file, "expected a map with `world` and `trials`");
   checkKeys(root, trials_file, {"world", "trials", "base", "overrides", "environment_overrides"});
-  // `base: other.yaml` imports that file's world and trials; `overrides` (top level) applies
-  // to every trial (e.g. a sensitivity variant of the whole table).
-  if (root["base"]) {
-    std::string base = root["base"].as<std::string>();
-    if (base.empty() || base[0] != '/') base = dirOf(trials_file) + "/" + base;
-    TrialSet b = loadTrialsChain(base, chain);
-    if (root["trials"] || root["world"]) fail(trials_file, "`base` cannot be combined with `world`/`trials`");
-    const YAML::Node env_over = root["environment_overrides"];
-    if (env_over && !env_over.IsMap()) fail(trials_file + ": environment_overrides", "expected a map");
-    if (root["overrides"] || env_over) {
-      for (auto& t : b.trials) {
-        if (env_over && env_over[t.environment_name]) {
-          applyAcoustics(env_over[t.environment_name], t.base.acoustics,
-                         trials_file + ": environment_overrides." + t.environment_name);
-        }
-        applySections(root["overrides"], t.base, trials_file + ": overrides");
-        try {
-          t.base.validate();
-        } catch (const std::invalid_argument& e) {
-          fail(trials_file + ": overrides (trial " + std::to_string(t.id) + ")", e.what());
-        }
-      }
-    }
-    b.trials_file = trials_file;
-    return b;
-  }
+  if (root["base"]) return loadBasedTrials(root, trials_file, chain);
+
+  TrialSet set;
+  set.trials_file = trials_file;
   if (!root["world"]) fail(trials_file, "missing `world`");
   std::string world = root["world"].as<std::string>();
   if (world.empty() || world[0] != '/') world = dirOf(trials_file) + "/" + world;
   set.world_file = world;
   const YAML::Node w = loadFile(world);
   checkKeys(w, world, {"datum", "boundary", "defaults", "configurations", "trajectories", "environments"});
-  {
-    const YAML::Node d = w["datum"];
-    const std::string wd = world + ": datum";
-    if (!d) fail(world, "missing `datum` (latitude_deg, longitude_deg of the map origin, frame, x_bearing_deg)");
-    checkKeys(d, wd, {"latitude_deg", "longitude_deg", "altitude_m", "frame", "x_bearing_deg"});
-    if (!d["latitude_deg"] || !d["longitude_deg"]) fail(wd, "latitude_deg and longitude_deg are required");
-    get(d, "latitude_deg", set.datum.latitude_deg, wd);
-    get(d, "longitude_deg", set.datum.longitude_deg, wd);
-    get(d, "altitude_m", set.datum.altitude_m, wd);
-    get(d, "frame", set.datum.frame, wd);
-    get(d, "x_bearing_deg", set.datum.x_bearing_deg, wd);
-    set.datum.validate(wd);
-  }
+  set.datum = readDatum(w, world);
 
   TrackingMissionConfig defaults;
   defaults.boundary.vertices = points(w["boundary"], world + ": boundary");
@@ -525,67 +650,10 @@ TrialSet loadTrialsChain(const std::string& trials_file, std::vector<std::string
 
   const YAML::Node trials = root["trials"];
   if (!trials || !trials.IsSequence()) fail(trials_file, "`trials` must be a list");
+  const TrialContext context{root, trials_file, w, world, defaults};
   std::set<int> ids;
   for (std::size_t i = 0; i < trials.size(); ++i) {
-    const YAML::Node t = trials[i];
-    std::string where = trials_file + ": trials[" + std::to_string(i) + "]";
-    checkKeys(t, where,
-              {"id", "configuration", "trajectory", "environment", "target_speed_kn", "uuv_speed_kn", "description",
-               "thesis", "overrides"});
-    TrialSpec spec;
-    if (!t["id"]) fail(where, "missing `id`");
-    get(t, "id", spec.id, where);
-    where += " (id " + std::to_string(spec.id) + ")";
-    if (!ids.insert(spec.id).second) fail(where, "duplicate id");
-    for (const char* k : {"configuration", "trajectory", "environment", "target_speed_kn", "uuv_speed_kn"}) {
-      if (!t[k]) fail(where, std::string("missing `") + k + "`");
-    }
-    get(t, "configuration", spec.configuration_name, where);
-    get(t, "trajectory", spec.trajectory_name, where);
-    get(t, "environment", spec.environment_name, where);
-    get(t, "target_speed_kn", spec.target_speed_kn, where);
-    get(t, "uuv_speed_kn", spec.uuv_speed_kn, where);
-    TrackingMissionConfig c = defaults;
-    c.trial_id = spec.id;
-    get(t, "description", c.description, where);
-    const YAML::Node conf = w["configurations"][spec.configuration_name];
-    if (!conf) fail(where, "unknown configuration '" + spec.configuration_name + "'");
-    c.sensor_positions = points(conf, world + ": configurations." + spec.configuration_name);
-    const YAML::Node traj = w["trajectories"][spec.trajectory_name];
-    if (!traj) fail(where, "unknown trajectory '" + spec.trajectory_name + "'");
-    {
-      const std::string wt = world + ": trajectories." + spec.trajectory_name;
-      checkKeys(traj, wt, {"start", "initial_heading_deg", "change_x_m", "heading_change_deg", "end_x_m"});
-      c.trajectory.name = spec.trajectory_name;
-      getVec2(traj, "start", c.trajectory.start, wt);
-      get(traj, "initial_heading_deg", c.trajectory.initial_heading_deg, wt);
-      get(traj, "change_x_m", c.trajectory.change_x_m, wt);
-      get(traj, "heading_change_deg", c.trajectory.heading_change_deg, wt);
-      get(traj, "end_x_m", c.trajectory.end_x_m, wt);
-    }
-    const YAML::Node env = w["environments"][spec.environment_name];
-    if (!env) fail(where, "unknown environment '" + spec.environment_name + "'");
-    applyAcoustics(env, c.acoustics, world + ": environments." + spec.environment_name);
-    if (t["thesis"]) {
-      const std::string wt = where + ".thesis";
-      checkKeys(t["thesis"], wt, {"lbl_rmse_m", "uuv_rmse_m", "one_way_snr_6km_db"});
-      get(t["thesis"], "lbl_rmse_m", spec.thesis.lbl_rmse_m, wt);
-      get(t["thesis"], "uuv_rmse_m", spec.thesis.uuv_rmse_m, wt);
-      get(t["thesis"], "one_way_snr_6km_db", spec.thesis.one_way_snr_6km_db, wt);
-    }
-    applySections(root["overrides"], c, trials_file + ": overrides");
-    applySections(t["overrides"], c, where + ".overrides");
-    if (!(spec.target_speed_kn > 0.0)) fail(where, "target_speed_kn must be > 0");
-    if (!(spec.uuv_speed_kn >= 0.0)) fail(where, "uuv_speed_kn must be >= 0");
-    c.target_speed_mps = spec.target_speed_kn * kKnotMps;
-    c.uuv_speed_mps = spec.uuv_speed_kn * kKnotMps;
-    try {
-      c.validate();
-    } catch (const std::invalid_argument& e) {
-      fail(where, e.what());
-    }
-    spec.base = c;
-    set.trials.push_back(spec);
+    set.trials.push_back(readTrial(trials[i], i, context, ids));
   }
   return set;
 }
