@@ -93,90 +93,35 @@ void TargetTracker::fuseCycle(int cycle, double t_fuse) {
   ++stats_.cycles;
   const auto& reps = pending_.at(cycle);
   filter_.predictTo(t_fuse);
-  std::vector<Eigen::Vector2d> anchors;
-  std::vector<double> ranges;
-  std::vector<RangeObservation> obs;
-  double t_meas = 0.0;
-  for (const auto& r : reps) {
-    if (!r.detected) continue;
-    anchors.push_back(r.source_position);
-    ranges.push_back(r.range_m);
-    obs.push_back({r.source_position, r.range_m, r.sigma_m});
-    t_meas += 0.5 * (r.ping_time_s + r.reply_time_s);  // reflection time
+  CycleRanges r;
+  for (const auto& rep : reps) {
+    if (!rep.detected) continue;
+    r.anchors.push_back(rep.source_position);
+    r.ranges.push_back(rep.range_m);
+    r.obs.push_back({rep.source_position, rep.range_m, rep.sigma_m});
+    r.t_meas += 0.5 * (rep.ping_time_s + rep.reply_time_s);  // reflection time
   }
   const bool sensor_model =
       config_.mode == MeasurementMode::kRangeLikelihood && config_.use_sensor_model && sensor_ != nullptr;
-  if (anchors.empty() && !sensor_model) return;
-  if (!anchors.empty()) t_meas /= static_cast<double>(anchors.size());
+  if (r.anchors.empty() && !sensor_model) return;
+  if (!r.anchors.empty()) r.t_meas /= static_cast<double>(r.anchors.size());
   const TrackerState s = filter_.state();
-  const Eigen::Vector2d shift =
-      config_.compensate_delay ? Eigen::Vector2d(s.velocity * std::max(0.0, t_fuse - t_meas)) : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d shift = config_.compensate_delay ? Eigen::Vector2d(s.velocity * std::max(0.0, t_fuse - r.t_meas))
+                                                         : Eigen::Vector2d::Zero();
 
   TrilaterationResult fix;
-  bool fix_ok = false;
-  if (anchors.size() >= 3) {
-    fix = trilaterate(anchors, ranges, config_.trilateration);
-    if (fix.ok()) {
-      if (fix.residual_rms_m > config_.max_residual_sigma * config_.trilateration.sigma_m) {
-        ++stats_.rejected;  // inconsistent ranges (a false alarm among them)
-      } else {
-        fix_ok = true;
-        fix.position += shift;
-      }
-    } else {
-      ++stats_.degenerate;
-    }
-  }
-
+  bool fix_ok = threeRangeFix(r, shift, fix);
   const bool consistent_fix = fix_ok;  // a three-range fix passed the residual test
-
-  // First fix (thesis Fig. 5.2) or a fix far outside the cloud: re-initialise around it.
   if (fix_ok) {
-    // The gates below look at the cloud itself (nearest particle): draw the motion since the
-    // last update first, as an update would (the draw depends on the event sequence only).
-    filter_.applyMotion();
-    const bool first = !have_fix_ && config_.reinit_on_first_fix;
-    const double m2 = filter_.mahalanobis2(fix.position, fix.covariance);
-    // "Far": outside the Gaussian gate of the cloud, or no particle can explain the fix (a
-    // sparse cloud tail: the update would leave every weight at the clutter level).
-    const double fix_sigma = std::sqrt(fix.covariance.eigenvalues().real().maxCoeff() +
-                                       config_.filter.init_sigma_m * config_.filter.init_sigma_m);
-    const bool far = m2 > config_.reinit_gate_sigma * config_.reinit_gate_sigma ||
-                     filter_.nearestParticleDistance(fix.position) > config_.reinit_gate_sigma * fix_sigma;
-    if (first || far) {
-      // A fix far outside the cloud re-initialises only when confirmed by a second one that
-      // is consistent with it (reachable at max speed): one false-alarm fix must not move
-      // the track (2-of-2 confirmation; the very first fix re-initialises directly).
-      const double reach = config_.filter.max_speed_mps * (t_fuse - pending_reinit_t_) +
-                           config_.reinit_gate_sigma * config_.trilateration.sigma_m;
-      const bool confirmed = (has_pending_reinit_ && (fix.position - pending_reinit_).norm() <= reach) ||
-                             pendingSupport(fix.position, t_fuse) > 0;
-      if (first || confirmed) {
-        filter_.reinitialize(fix.position, config_.filter.init_sigma_m, t_fuse);
-        ++stats_.reinits;
-        have_fix_ = true;
-        has_pending_reinit_ = false;
-        pending_pairs_.clear();
-        ++stats_.fixes;
-        return;
-      }
-      has_pending_reinit_ = true;
-      pending_reinit_ = fix.position;
-      pending_reinit_t_ = t_fuse;
-      ++stats_.rejected;
-      if (config_.mode == MeasurementMode::kTrilateration) return;
-      fix_ok = false;  // ranges mode: still fuse the ranges, but not as a fix for v-hat
-    } else {
-      has_pending_reinit_ = false;
-      pending_pairs_.clear();
-    }
-    have_fix_ = true;
+    const FixVerdict v = placeFix(fix, t_fuse);
+    if (v == FixVerdict::kReinitialized || v == FixVerdict::kDropped) return;
+    fix_ok = v == FixVerdict::kUse;
   }
 
   // Ranges mode, two or more ranges but no consistent three-range fix: their rings' pairwise
   // intersections place the cloud as a fix would.
   if (config_.mode == MeasurementMode::kRangeLikelihood && config_.range_pair_fixes && !consistent_fix &&
-      anchors.size() >= 2 && pairFix(reps, shift, s.heading_rad, t_fuse))
+      r.anchors.size() >= 2 && pairFix(reps, shift, s.heading_rad, t_fuse))
     return;
   // ... and until a first fix (three ranges, or a confirmed pair) the estimate is the prior, as
   // in the trilateration mode: 1 m rings against a 300 m cloud of 1000 particles leave a few
@@ -184,7 +129,69 @@ void TargetTracker::fuseCycle(int cycle, double t_fuse) {
   if (config_.mode == MeasurementMode::kRangeLikelihood && config_.range_pair_fixes && !have_fix_ &&
       config_.reinit_on_first_fix)
     return;
+  updateFilter(reps, r, shift, s.heading_rad, fix, fix_ok, sensor_model);
+}
 
+bool TargetTracker::threeRangeFix(const CycleRanges& r, const Eigen::Vector2d& shift, TrilaterationResult& fix) {
+  if (r.anchors.size() < 3) return false;
+  fix = trilaterate(r.anchors, r.ranges, config_.trilateration);
+  if (!fix.ok()) {
+    ++stats_.degenerate;
+    return false;
+  }
+  if (fix.residual_rms_m > config_.max_residual_sigma * config_.trilateration.sigma_m) {
+    ++stats_.rejected;  // inconsistent ranges (a false alarm among them)
+    return false;
+  }
+  fix.position += shift;
+  return true;
+}
+
+TargetTracker::FixVerdict TargetTracker::placeFix(const TrilaterationResult& fix, double t_fuse) {
+  // The gates below look at the cloud itself (nearest particle): draw the motion since the
+  // last update first, as an update would (the draw depends on the event sequence only).
+  filter_.applyMotion();
+  const bool first = !have_fix_ && config_.reinit_on_first_fix;
+  const double m2 = filter_.mahalanobis2(fix.position, fix.covariance);
+  // "Far": outside the Gaussian gate of the cloud, or no particle can explain the fix (a
+  // sparse cloud tail: the update would leave every weight at the clutter level).
+  const double fix_sigma = std::sqrt(fix.covariance.eigenvalues().real().maxCoeff() +
+                                     config_.filter.init_sigma_m * config_.filter.init_sigma_m);
+  const bool far = m2 > config_.reinit_gate_sigma * config_.reinit_gate_sigma ||
+                   filter_.nearestParticleDistance(fix.position) > config_.reinit_gate_sigma * fix_sigma;
+  if (!(first || far)) {
+    has_pending_reinit_ = false;
+    pending_pairs_.clear();
+    have_fix_ = true;
+    return FixVerdict::kUse;
+  }
+  // A fix far outside the cloud re-initialises only when confirmed by a second one that
+  // is consistent with it (reachable at max speed): one false-alarm fix must not move
+  // the track (2-of-2 confirmation; the very first fix re-initialises directly).
+  const double reach = config_.filter.max_speed_mps * (t_fuse - pending_reinit_t_) +
+                       config_.reinit_gate_sigma * config_.trilateration.sigma_m;
+  const bool confirmed = (has_pending_reinit_ && (fix.position - pending_reinit_).norm() <= reach) ||
+                         pendingSupport(fix.position, t_fuse) > 0;
+  if (first || confirmed) {
+    filter_.reinitialize(fix.position, config_.filter.init_sigma_m, t_fuse);
+    ++stats_.reinits;
+    have_fix_ = true;
+    has_pending_reinit_ = false;
+    pending_pairs_.clear();
+    ++stats_.fixes;
+    return FixVerdict::kReinitialized;
+  }
+  has_pending_reinit_ = true;
+  pending_reinit_ = fix.position;
+  pending_reinit_t_ = t_fuse;
+  ++stats_.rejected;
+  if (config_.mode == MeasurementMode::kTrilateration) return FixVerdict::kDropped;
+  have_fix_ = true;
+  return FixVerdict::kRangesOnly;  // ranges mode: still fuse the ranges, but not as a fix for v-hat
+}
+
+void TargetTracker::updateFilter(const std::vector<RangeReport>& reps, CycleRanges& r, const Eigen::Vector2d& shift,
+                                 double heading_rad, const TrilaterationResult& fix, bool fix_ok, bool sensor_model) {
   if (config_.mode == MeasurementMode::kTrilateration) {
     if (!fix_ok) return;
     filter_.updatePosition(fix.position, fix.covariance);
@@ -196,7 +203,7 @@ void TargetTracker::fuseCycle(int cycle, double t_fuse) {
     std::vector<double> log_lik(static_cast<std::size_t>(px.size()), 0.0);
     for (std::size_t i = 0; i < log_lik.size(); ++i) {
       const Eigen::Index k = static_cast<Eigen::Index>(i);
-      log_lik[i] = cycleLogLikelihood(reps, shift, s.heading_rad, px[k], py[k]);
+      log_lik[i] = cycleLogLikelihood(reps, shift, heading_rad, px[k], py[k]);
     }
     // v-hat only from cycles with a consistent 3-range fix: range-only and miss-only updates
     // move a multimodal cloud, which the running average would mistake for target motion.
@@ -204,8 +211,8 @@ void TargetTracker::fuseCycle(int cycle, double t_fuse) {
     ++stats_.range_updates;
     if (fix_ok) ++stats_.fixes;
   } else {
-    for (auto& o : obs) o.source += shift;  // equivalent to shifting the target by v-hat dt
-    filter_.updateRanges(obs);
+    for (auto& o : r.obs) o.source += shift;  // equivalent to shifting the target by v-hat dt
+    filter_.updateRanges(r.obs);
     ++stats_.range_updates;
     if (fix_ok) ++stats_.fixes;
   }
@@ -259,19 +266,36 @@ int TargetTracker::pendingSupport(const Eigen::Vector2d& p, double t_fuse, long 
   return best;
 }
 
+struct TargetTracker::PairCandidate {
+  Eigen::Vector2d position;
+  Eigen::Matrix2d covariance;
+  double log_mass = 0.0;
+  std::size_t pair = 0;  ///< which pair of rings (its two solutions are mirror images)
+  long sources = 0;      ///< which pair of sensors (a * 2^20 + b)
+};
+
+double TargetTracker::candidateSigma(const PairCandidate& c) const {
+  const double init_var = config_.filter.init_sigma_m * config_.filter.init_sigma_m;
+  return std::sqrt(c.covariance.eigenvalues().real().maxCoeff() + init_var);
+}
+
 bool TargetTracker::pairFix(const std::vector<RangeReport>& reps, const Eigen::Vector2d& shift, double heading_rad,
                             double t_fuse) {
-  struct Candidate {
-    Eigen::Vector2d position;
-    Eigen::Matrix2d covariance;
-    double log_mass = 0.0;
-    std::size_t pair = 0;  ///< which pair of rings (its two solutions are mirror images)
-    long sources = 0;      ///< which pair of sensors (a * 2^20 + b)
-  };
+  std::vector<PairCandidate> cands = pairCandidates(reps, shift);
+  if (cands.empty()) return false;
+  // The gates below look at the cloud itself, as for a three-range fix.
+  filter_.applyMotion();
+  if (!confirmPairCandidates(cands, t_fuse)) return false;
+  reinitializeFromPairs(cands, reps, shift, heading_rad, t_fuse);
+  return true;
+}
+
+std::vector<TargetTracker::PairCandidate> TargetTracker::pairCandidates(const std::vector<RangeReport>& reps,
+                                                                        const Eigen::Vector2d& shift) const {
   std::vector<const RangeReport*> det;
   for (const auto& r : reps)
     if (r.detected) det.push_back(&r);
-  std::vector<Candidate> cands;
+  std::vector<PairCandidate> cands;
   std::size_t pair = 0;
   for (std::size_t a = 0; a < det.size(); ++a) {
     for (std::size_t b = a + 1; b < det.size(); ++b, ++pair) {
@@ -282,52 +306,56 @@ bool TargetTracker::pairFix(const std::vector<RangeReport>& reps, const Eigen::V
                            static_cast<long>(det[a]->source) * (1L << 20) + det[b]->source});  // not on land
     }
   }
-  if (cands.empty()) return false;
-  // The gates below look at the cloud itself, as for a three-range fix.
-  filter_.applyMotion();
+  return cands;
+}
+
+bool TargetTracker::confirmPairCandidates(std::vector<PairCandidate>& cands, double t_fuse) {
   const double gate = config_.reinit_gate_sigma;
-  const double init_var = config_.filter.init_sigma_m * config_.filter.init_sigma_m;
-  auto sigmaOf = [&](const Candidate& c) { return std::sqrt(c.covariance.eigenvalues().real().maxCoeff() + init_var); };
   // Before the first fix the cloud is the prior: a pair's candidates start it once the next
   // cycle's confirm them (2-of-2, as a far three-range fix); later, a chain of
   // pair_confirmations far cycles re-draws it (one false-alarm ring per cycle crosses a true
   // ring somewhere, so a lone far pair is weak evidence).
   const bool first = !have_fix_ && config_.reinit_on_first_fix;
   const int needed = first ? 2 : config_.pair_confirmations;
-  {
-    // Explained: some candidate inside the cloud's Gaussian gate with a particle near it.
-    for (const auto& c : cands) {
-      if (first) break;
-      if (filter_.mahalanobis2(c.position, c.covariance) <= gate * gate &&
-          filter_.nearestParticleDistance(c.position) <= gate * sigmaOf(c)) {
-        pending_pairs_.clear();
-        has_pending_reinit_ = false;
-        return false;
-      }
-    }
-    // Every candidate is far from the cloud: a false alarm among the ranges, or a lost cloud.
-    // Re-draw only when a chain of far cycles (or a far three-range fix) confirms some.
-    std::vector<Candidate> confirmed;
-    std::vector<PendingCandidate> next;
-    const double reach_fix =
-        config_.filter.max_speed_mps * (t_fuse - pending_reinit_t_) + gate * config_.trilateration.sigma_m;
-    for (const auto& c : cands) {
-      // A chain links the same two sensors' rings: false-alarm rings crossing one true ring
-      // (every far cycle's candidates lie on it) would otherwise chain by chance.
-      int support = 1 + pendingSupport(c.position, t_fuse, c.sources);
-      if (has_pending_reinit_ && t_fuse - pending_reinit_t_ <= 3.0 * config_.cycle_timeout_s &&
-          (c.position - pending_reinit_).norm() <= reach_fix)
-        support = std::max(support, needed);
-      if (support >= needed) confirmed.push_back(c);
-      next.push_back({c.position, support, c.sources});
-    }
-    if (confirmed.empty()) {
-      pending_pairs_.swap(next);
-      pending_pairs_t_ = t_fuse;
+  // Explained: some candidate inside the cloud's Gaussian gate with a particle near it.
+  for (const auto& c : cands) {
+    if (first) break;
+    if (filter_.mahalanobis2(c.position, c.covariance) <= gate * gate &&
+        filter_.nearestParticleDistance(c.position) <= gate * candidateSigma(c)) {
+      pending_pairs_.clear();
+      has_pending_reinit_ = false;
       return false;
     }
-    cands.swap(confirmed);
   }
+  // Every candidate is far from the cloud: a false alarm among the ranges, or a lost cloud.
+  // Re-draw only when a chain of far cycles (or a far three-range fix) confirms some.
+  std::vector<PairCandidate> confirmed;
+  std::vector<PendingCandidate> next;
+  const double reach_fix =
+      config_.filter.max_speed_mps * (t_fuse - pending_reinit_t_) + gate * config_.trilateration.sigma_m;
+  for (const auto& c : cands) {
+    // A chain links the same two sensors' rings: false-alarm rings crossing one true ring
+    // (every far cycle's candidates lie on it) would otherwise chain by chance.
+    int support = 1 + pendingSupport(c.position, t_fuse, c.sources);
+    if (has_pending_reinit_ && t_fuse - pending_reinit_t_ <= 3.0 * config_.cycle_timeout_s &&
+        (c.position - pending_reinit_).norm() <= reach_fix)
+      support = std::max(support, needed);
+    if (support >= needed) confirmed.push_back(c);
+    next.push_back({c.position, support, c.sources});
+  }
+  if (confirmed.empty()) {
+    pending_pairs_.swap(next);
+    pending_pairs_t_ = t_fuse;
+    return false;
+  }
+  cands.swap(confirmed);
+  return true;
+}
+
+void TargetTracker::reinitializeFromPairs(std::vector<PairCandidate>& cands, const std::vector<RangeReport>& reps,
+                                          const Eigen::Vector2d& shift, double heading_rad, double t_fuse) {
+  const double gate = config_.reinit_gate_sigma;
+  const double init_var = config_.filter.init_sigma_m * config_.filter.init_sigma_m;
   // Posterior mass of each candidate (Laplace): the cycle's likelihood at it x the cloud's
   // Gaussian prior predictive there x sqrt(det) of its covariance.
   const TrackerState s = filter_.state();
@@ -340,7 +368,7 @@ bool TargetTracker::pairFix(const std::vector<RangeReport>& reps, const Eigen::V
                  0.5 * std::log(c.covariance.determinant());
   }
   std::stable_sort(cands.begin(), cands.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.log_mass > b.log_mass; });
+                   [](const PairCandidate& a, const PairCandidate& b) { return a.log_mass > b.log_mass; });
   // The same point from several pairs (three consistent rings of a degenerate geometry): once.
   // A pair's own two solutions are both kept however close (near-collinear sources): which
   // one is the target is for the later cycles to tell.
@@ -350,7 +378,7 @@ bool TargetTracker::pairFix(const std::vector<RangeReport>& reps, const Eigen::V
   for (const auto& c : cands) {
     bool dup = false;
     for (std::size_t k = 0; k < means.size(); ++k)
-      dup = dup || (pairs[k] != c.pair && (c.position - means[k]).norm() <= gate * sigmaOf(c));
+      dup = dup || (pairs[k] != c.pair && (c.position - means[k]).norm() <= gate * candidateSigma(c));
     if (dup) continue;
     means.push_back(c.position);
     log_w.push_back(c.log_mass);
@@ -374,7 +402,6 @@ bool TargetTracker::pairFix(const std::vector<RangeReport>& reps, const Eigen::V
   have_fix_ = true;
   has_pending_reinit_ = false;
   pending_pairs_.clear();
-  return true;
 }
 
 }  // namespace tracking_planner

@@ -127,13 +127,48 @@ class TargetTracker {
   void setExpectedReports(int n);
 
  private:
+  /** The detected ranges of a cycle (see fuseCycle). */
+  struct CycleRanges {
+    std::vector<Eigen::Vector2d> anchors;  ///< sources [m]
+    std::vector<double> ranges;            ///< [m]
+    std::vector<RangeObservation> obs;     ///< the same as range observations
+    double t_meas = 0.0;                   ///< mean reflection time [s] (0 without a detection)
+  };
+  /** What placeFix decided about a three-range fix. */
+  enum class FixVerdict {
+    kReinitialized,  ///< the cloud was re-drawn around it: the cycle is done
+    kDropped,        ///< far and unconfirmed (trilateration mode): the cycle is done
+    kRangesOnly,     ///< far and unconfirmed (ranges mode): fuse the ranges, not as a fix for v-hat
+    kUse,            ///< inside the cloud's gate: fuse it
+  };
+  struct PairCandidate;  ///< a two-range position candidate (target_tracker.cpp)
+
+  /** Fuse one ping cycle's reports at t_fuse: three-range fix, placeFix, pairFix, updateFilter. */
   void fuseCycle(int cycle, double t_fuse);
+  /** Three or more ranges: trilaterate (shifted by `shift`); false if degenerate or inconsistent. */
+  bool threeRangeFix(const CycleRanges& r, const Eigen::Vector2d& shift, TrilaterationResult& fix);
+  /** First fix (thesis Fig. 5.2) or a fix far outside the cloud: re-initialise around it when
+   *  confirmed (2-of-2), else hold it as pending. */
+  FixVerdict placeFix(const TrilaterationResult& fix, double t_fuse);
+  /** The measurement update of a cycle (fix, sensor-model or range likelihood per mode). */
+  void updateFilter(const std::vector<RangeReport>& reps, CycleRanges& r, const Eigen::Vector2d& shift,
+                    double heading_rad, const TrilaterationResult& fix, bool fix_ok, bool sensor_model);
   /**
    * The two-range position candidates of a cycle without a consistent three-range fix (see
    * TrackerConfig::range_pair_fixes): re-initialises the cloud over them and returns true, or
    * returns false (the cloud explains one of them, or a far candidate awaits confirmation).
    */
   bool pairFix(const std::vector<RangeReport>& reps, const Eigen::Vector2d& shift, double heading_rad, double t_fuse);
+  /** Pairwise ring intersections of the detected ranges, off land. */
+  std::vector<PairCandidate> pairCandidates(const std::vector<RangeReport>& reps, const Eigen::Vector2d& shift) const;
+  /** Keeps the candidates a chain of far cycles (or a far three-range fix) confirms; false when
+   *  the cloud explains one of them or none is confirmed yet (then they are pending). */
+  bool confirmPairCandidates(std::vector<PairCandidate>& cands, double t_fuse);
+  /** Re-draws the cloud over the confirmed candidates, weighted by their posterior mass. */
+  void reinitializeFromPairs(std::vector<PairCandidate>& cands, const std::vector<RangeReport>& reps,
+                             const Eigen::Vector2d& shift, double heading_rad, double t_fuse);
+  /** Spread of a candidate for the gates [m]: its largest sigma with init_sigma_m added. */
+  double candidateSigma(const PairCandidate& c) const;
   /** log p(reports | target at x) with the sensor model (detections and misses). */
   double cycleLogLikelihood(const std::vector<RangeReport>& reps, const Eigen::Vector2d& shift, double heading_rad,
                             double x, double y) const;
