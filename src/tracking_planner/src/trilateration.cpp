@@ -18,9 +18,9 @@ void TrilaterationOptions::validate() const {
   if (!(tolerance_m > 0.0)) throw std::invalid_argument("trilateration: tolerance_m must be > 0");
 }
 
-TrilaterationResult trilaterate(const std::vector<Eigen::Vector2d>& anchors, const std::vector<double>& ranges,
-                                const TrilaterationOptions& options) {
-  options.validate();
+namespace {
+
+void checkInputs(const std::vector<Eigen::Vector2d>& anchors, const std::vector<double>& ranges) {
   if (anchors.size() != ranges.size()) {
     std::ostringstream os;
     os << "trilateration: " << anchors.size() << " anchors but " << ranges.size() << " ranges";
@@ -35,18 +35,13 @@ TrilaterationResult trilaterate(const std::vector<Eigen::Vector2d>& anchors, con
                                   std::to_string(ranges[i]));
     }
   }
-  TrilaterationResult res;
-  const int n = static_cast<int>(anchors.size());
-  if (n < 3) {
-    res.status = TrilaterationStatus::kInsufficientData;
-    res.message = "need >= 3 ranges, got " + std::to_string(n);
-    return res;
-  }
+}
 
-  // Geometry: singular values of the centred anchor matrix (collinear -> second one ~ 0).
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-  for (const auto& a : anchors) centroid += a;
-  centroid /= n;
+// Geometry: singular values of the centred anchor matrix (collinear -> second one ~ 0). Marks
+// `res` degenerate (with the ratio in its message) when the anchors are collinear or coincident.
+void checkGeometry(const std::vector<Eigen::Vector2d>& anchors, const Eigen::Vector2d& centroid,
+                   const TrilaterationOptions& options, TrilaterationResult& res) {
+  const int n = static_cast<int>(anchors.size());
   Eigen::MatrixXd c(n, 2);
   for (int i = 0; i < n; ++i) c.row(i) = (anchors[i] - centroid).transpose();
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_geom(c);
@@ -55,10 +50,14 @@ TrilaterationResult trilaterate(const std::vector<Eigen::Vector2d>& anchors, con
     res.status = TrilaterationStatus::kDegenerate;
     res.message = "anchors are collinear or coincident (singular value ratio " +
                   std::to_string(sv(0) > 0 ? sv(1) / sv(0) : 0.0) + ")";
-    // Minimum-norm linear solution as a best effort; mirror ambiguity is not resolved.
   }
+}
 
-  // Linear initial guess: 2 (a_i - a_0)^T x = r_0^2 - r_i^2 + |a_i|^2 - |a_0|^2.
+// Linear initial guess: 2 (a_i - a_0)^T x = r_0^2 - r_i^2 + |a_i|^2 - |a_0|^2 (minimum-norm
+// solution; the centroid if it is not finite).
+Eigen::Vector2d linearGuess(const std::vector<Eigen::Vector2d>& anchors, const std::vector<double>& ranges,
+                            const Eigen::Vector2d& centroid) {
+  const int n = static_cast<int>(anchors.size());
   Eigen::MatrixXd a(n - 1, 2);
   Eigen::VectorXd b(n - 1);
   for (int i = 1; i < n; ++i) {
@@ -67,12 +66,13 @@ TrilaterationResult trilaterate(const std::vector<Eigen::Vector2d>& anchors, con
   }
   Eigen::Vector2d x = a.completeOrthogonalDecomposition().solve(b);
   if (!x.allFinite()) x = centroid;
-  if (res.status == TrilaterationStatus::kDegenerate) {
-    res.position = x;
-    return res;
-  }
+  return x;
+}
 
-  // Gauss-Newton on r_i - |x - a_i|.
+// Gauss-Newton on r_i - |x - a_i| from `x`; returns the iterations run.
+int gaussNewton(const std::vector<Eigen::Vector2d>& anchors, const std::vector<double>& ranges,
+                const TrilaterationOptions& options, Eigen::Vector2d& x) {
+  const int n = static_cast<int>(anchors.size());
   Eigen::MatrixXd j(n, 2);
   Eigen::VectorXd r(n);
   int it = 0;
@@ -95,21 +95,28 @@ TrilaterationResult trilaterate(const std::vector<Eigen::Vector2d>& anchors, con
       break;
     }
   }
+  return it;
+}
+
+// Residual, GDOP and covariance (sigma^2 (J^T J)^-1) at the solution res.position.
+void finishAtSolution(const std::vector<Eigen::Vector2d>& anchors, const std::vector<double>& ranges,
+                      const TrilaterationOptions& options, TrilaterationResult& res) {
+  const int n = static_cast<int>(anchors.size());
+  Eigen::MatrixXd j(n, 2);
+  Eigen::VectorXd r(n);
   for (int i = 0; i < n; ++i) {
-    Eigen::Vector2d d = x - anchors[i];
+    Eigen::Vector2d d = res.position - anchors[i];
     const double dist = std::max(d.norm(), 1e-9);
     j.row(i) = (d / dist).transpose();
     r(i) = ranges[i] - dist;
   }
   const Eigen::Matrix2d jtj = j.transpose() * j;
-  res.iterations = it;
-  res.position = x;
   res.residual_rms_m = std::sqrt(r.squaredNorm() / n);
   const double det = jtj.determinant();
   if (!(std::abs(det) > 1e-12)) {
     res.status = TrilaterationStatus::kDegenerate;
     res.message = "singular range geometry at the solution";
-    return res;
+    return;
   }
   const Eigen::Matrix2d inv = jtj.inverse();
   res.gdop = std::sqrt(inv.trace());
@@ -117,9 +124,36 @@ TrilaterationResult trilaterate(const std::vector<Eigen::Vector2d>& anchors, con
   if (!(res.gdop <= options.max_gdop)) {
     res.status = TrilaterationStatus::kDegenerate;
     res.message = "GDOP " + std::to_string(res.gdop) + " above max_gdop " + std::to_string(options.max_gdop);
-    return res;
+    return;
   }
   res.status = TrilaterationStatus::kOk;
+}
+
+}  // namespace
+
+TrilaterationResult trilaterate(const std::vector<Eigen::Vector2d>& anchors, const std::vector<double>& ranges,
+                                const TrilaterationOptions& options) {
+  options.validate();
+  checkInputs(anchors, ranges);
+  TrilaterationResult res;
+  const int n = static_cast<int>(anchors.size());
+  if (n < 3) {
+    res.status = TrilaterationStatus::kInsufficientData;
+    res.message = "need >= 3 ranges, got " + std::to_string(n);
+    return res;
+  }
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const auto& a : anchors) centroid += a;
+  centroid /= n;
+  checkGeometry(anchors, centroid, options, res);
+  Eigen::Vector2d x = linearGuess(anchors, ranges, centroid);
+  if (res.status == TrilaterationStatus::kDegenerate) {
+    res.position = x;  // minimum-norm linear solution as a best effort; mirror ambiguity is not resolved
+    return res;
+  }
+  res.iterations = gaussNewton(anchors, ranges, options, x);
+  res.position = x;
+  finishAtSolution(anchors, ranges, options, res);
   return res;
 }
 
