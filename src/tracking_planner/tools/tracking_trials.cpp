@@ -208,226 +208,296 @@ const char* kUsage =
 
 }  // namespace
 
+namespace {
+
+/** The command line, checked (see --help). */
+struct Options {
+  std::vector<int> ids;
+  std::vector<const SolutionSpec*> sols;
+  int seeds = 1;
+  std::uint64_t seed_base = 1;
+  int threads = 1;
+  int shard_i = 0, shard_n = 1;
+  std::string trials_file, out = "tracking_results";
+  bool all = false, check_args = false, snr_table = false, detection_table = false;
+  bool write_runs = true, show_progress = true;
+};
+
+std::vector<const SolutionSpec*> parseSolutions(std::string s) {
+  if (s == "both") s = "lbl,uuv";
+  if (s == "all") s = "lbl,uuv,lbl-ranges,uuv-ranges";
+  std::vector<const SolutionSpec*> sols;
+  for (const auto& tok : cli::splitList("solution", s)) {
+    const SolutionSpec* f = nullptr;
+    for (const auto& k : knownSolutions())
+      if (k.name == tok) f = &k;
+    if (!f) cli::bad("solution", tok, "expected lbl | uuv | lbl-ranges | uuv-ranges | both | all");
+    if (std::find(sols.begin(), sols.end(), f) == sols.end()) sols.push_back(f);
+  }
+  return sols;
+}
+
+// The option table and the checks of each value: long, flat, one option after the other.
+/** False when --help was printed. Throws cli::UsageError / std::invalid_argument on bad values. */
+bool parseOptions(int argc, char** argv, Options& o) {
+  po::options_description desc("Options");
+  std::vector<std::string> trial_opts;
+  std::string solution = "lbl", seeds_s = "1", seed_base_s = "1", threads_s = "1", shard_s = "0/1";
+  desc.add_options()("help,h", "this help")("trial", po::value<std::vector<std::string>>(&trial_opts),
+                                            "trial id(s) K[,K2,..] (repeatable)")("all", "all trials of the file")(
+      "solution", po::value<std::string>(&solution),
+      "comma list of lbl | uuv | lbl-ranges | uuv-ranges, or both (= lbl,uuv), all (default lbl)")(
+      "seeds", po::value<std::string>(&seeds_s), "seeds per trial/solution, 1..10000 (default 1)")(
+      "seed-base", po::value<std::string>(&seed_base_s), "first seed, 0..2^63 (default 1)")(
+      "threads", po::value<std::string>(&threads_s), "worker threads, 1..64 (default 1)")(
+      "trials-file", po::value<std::string>(&o.trials_file),
+      "trials YAML (default $(find tracking_planner)/config/trials.yaml, the shipped config/tracking)")(
+      "shard", po::value<std::string>(&shard_s), "i/n: run only runs with index % n == i")(
+      "out", po::value<std::string>(&o.out), "output directory (default tracking_results)")(
+      "no-runs", "do not write the per-run CSVs")("no-progress", "no progress bar")(
+      "snr-table",
+      "print per environment the one-way SNR at 6 km beside the thesis column and the "
+      "predicted detection ranges, and exit")(
+      "detection-table", "print SNR, P_D, P_F, P(target echo), comm link vs range per environment and exit")(
+      "check-args",
+      "validate every argument and the files it names, then exit (0) without running or writing anything");
+  const po::variables_map vm = cli::parse(argc, argv, desc);
+  if (vm.count("help")) {
+    std::cout << kUsage << desc << "\n";
+    return false;
+  }
+  o.seeds = static_cast<int>(cli::parseCount("seeds", seeds_s, 1, 10000));
+  o.seed_base = cli::parseCount("seed-base", seed_base_s, 0, std::uint64_t(1) << 63);
+  o.threads = static_cast<int>(cli::parseCount("threads", threads_s, 1, 64));
+  const auto p = shard_s.find('/');
+  if (p == std::string::npos) cli::bad("shard", shard_s, "expected i/n");
+  o.shard_i = static_cast<int>(cli::parseCount("shard", shard_s.substr(0, p), 0, 1000000));
+  o.shard_n = static_cast<int>(cli::parseCount("shard", shard_s.substr(p + 1), 1, 1000000));
+  if (o.shard_i >= o.shard_n) cli::bad("shard", shard_s, "needs 0 <= i < n");
+  for (const auto& t : trial_opts)
+    for (const auto& tok : cli::splitList("trial", t))
+      o.ids.push_back(static_cast<int>(cli::parseCount("trial", tok, 0, 1000000)));
+  o.sols = parseSolutions(solution);
+  if (o.trials_file.empty()) o.trials_file = defaultConfigDir() + "/trials.yaml";  // found at run time
+  o.all = vm.count("all") > 0;
+  o.check_args = vm.count("check-args") > 0;
+  o.snr_table = vm.count("snr-table") > 0;
+  o.detection_table = vm.count("detection-table") > 0;
+  o.write_runs = vm.count("no-runs") == 0;
+  o.show_progress = vm.count("no-progress") == 0;
+  return true;
+}
+
+std::vector<const TrialSpec*> selectTrials(const TrialSet& set, const Options& o) {
+  if (!o.all && o.ids.empty()) throw cli::UsageError("give --trial K or --all (see --help)");
+  std::vector<const TrialSpec*> trials;
+  if (o.all) {
+    for (const auto& t : set.trials) trials.push_back(&t);
+    return trials;
+  }
+  for (int id : o.ids) {
+    try {
+      trials.push_back(&set.byId(id));
+    } catch (const std::out_of_range& e) {
+      throw std::invalid_argument(std::string("--trial: ") + e.what());
+    }
+  }
+  return trials;
+}
+
+using DetectionCache = std::map<std::pair<int, double>, std::shared_ptr<const DetectionModel>>;
+
+/** Resolves every configuration (and its planner) before anything runs or is written; the
+ *  detection model of each (dof, prior) once, unless only the arguments are checked. */
+DetectionCache resolveConfigs(const std::vector<const TrialSpec*>& trials, const Options& o) {
+  DetectionCache cache;
+  for (const auto* t : trials)
+    for (const auto* s : o.sols) {
+      const TrackingMissionConfig c = configFor(*t, *s);
+      try {
+        c.validate();
+        makePlanner(c.planner, c);
+      } catch (const std::exception& e) {
+        throw std::invalid_argument("trial " + std::to_string(t->id) + " (" + s->name + "): " + e.what());
+      }
+      if (o.check_args) continue;
+      auto& det = cache[{c.detection_dof, c.detection_prior}];
+      if (!det) det = makeInformationOptimalDetectionModel(c.detection_dof, c.detection_prior);
+    }
+  return cache;
+}
+
+std::vector<Run> makeRuns(const std::vector<const TrialSpec*>& trials, const Options& o) {
+  std::vector<Run> runs;
+  std::size_t index = 0;
+  for (const auto* t : trials)
+    for (const auto* s : o.sols)
+      for (int k = 0; k < o.seeds; ++k, ++index)
+        if (static_cast<int>(index % o.shard_n) == o.shard_i) runs.push_back({t, s, o.seed_base + k});
+  return runs;
+}
+
+/** Every run on o.threads workers (results in run order, whatever the threads). */
+std::vector<RunResult> runAll(const std::vector<Run>& runs, const DetectionCache& cache, const Options& o) {
+  std::vector<RunResult> results(runs.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex progress_mutex;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto worker = [&]() {
+    for (std::size_t r; (r = next.fetch_add(1)) < runs.size();) {
+      const TrackingMissionConfig c = configFor(*runs[r].trial, *runs[r].solution);
+      results[r] = runOne(runs[r], cache.at({c.detection_dof, c.detection_prior}), o.write_runs);
+      const std::size_t d = ++done;
+      if (o.show_progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::cerr << "\r" << d << "/" << runs.size() << " runs, " << std::fixed << std::setprecision(0) << el
+                  << " s elapsed, ETA " << (el / d * (runs.size() - d)) << " s   " << std::flush;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  const int n = std::min<int>(o.threads, std::max<std::size_t>(runs.size(), 1));
+  try {
+    for (int i = 1; i < n; ++i) pool.emplace_back(worker);
+  } catch (const std::system_error& e) {
+    next = runs.size();  // stop the started workers after their current run
+    for (auto& th : pool) th.join();
+    throw std::runtime_error(std::string("--threads: cannot start a worker thread (") + e.what() + ")");
+  }
+  worker();
+  for (auto& th : pool) th.join();
+  if (o.show_progress) std::cerr << "\n";
+  return results;
+}
+
+/** Prints the failed runs; their number. */
+int reportFailures(const std::vector<Run>& runs, const std::vector<RunResult>& results) {
+  int failures = 0;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    if (!results[r].ok) {
+      ++failures;
+      std::cerr << "trial " << runs[r].trial->id << " " << runs[r].solution->name << " seed " << runs[r].seed
+                << " failed: " << results[r].error << "\n";
+    }
+  }
+  return failures;
+}
+
+using Cells = std::map<std::pair<int, std::string>, Cell>;
+
+/** DIR/summary[_shard].csv (one row per run, the planner's name in column `policy`) and the
+ *  per trial and solution cells for the statistics. */
+Cells writeSummary(const fs::path& path, const std::vector<Run>& runs, const std::vector<RunResult>& results) {
+  std::ostringstream summary;
+  summary << "trial,solution,seed,rmse_m,mean_error_m,pcrlb_rmse_m,rmse_over_pcrlb,final_error_m,"
+             "duration_s,time_first_fix_s,pings,target_echoes,false_alarms,misses,dropped,cycles,"
+             "fixes,degenerate,rejected,reinits,tracked_share,policy,mode,thesis_lbl_rmse_m,"
+             "thesis_uuv_rmse_m\n";
+  Cells cells;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    summary << results[r].summary_row;
+    Cell& c = cells[{runs[r].trial->id, runs[r].solution->name}];
+    const MissionSummary& s = results[r].s;
+    c.rmse.push_back(s.rmse_m);
+    c.fixes.push_back(s.tracker.fixes);
+    c.tracked.push_back(results[r].tracked_share);
+    if (s.pcrlb_rmse_m > 0) c.ratio.push_back(s.rmse_m / s.pcrlb_rmse_m);
+    c.pcrlb_sum += s.pcrlb_rmse_m;
+  }
+  writeAtomically(path, summary.str());
+  return cells;
+}
+
+/** DIR/stats.csv and DIR/verdicts.csv, with the table on stdout. */
+void writeStatsAndVerdicts(const fs::path& out, const std::vector<const TrialSpec*>& trials, const Options& o,
+                           const Cells& cells) {
+  std::ostringstream st, vd;
+  st << "trial,solution,runs,rmse_mean_m,rmse_ci95_m,fixes_per_run,tracked_share,pcrlb_rmse_m,"
+        "rmse_over_pcrlb,thesis_lbl_rmse_m,thesis_uuv_rmse_m\n";
+  vd << "trial,comparison,team_rmse_m,team_ci95_m,team_fixes,beacons_rmse_m,beacons_ci95_m,"
+        "beacons_fixes,verdict\n";
+  std::cout << std::left << std::setw(6) << "trial" << std::setw(12) << "solution" << std::setw(22)
+            << "RMSE mean +- 95% (m)" << std::setw(12) << "fixes/run" << std::setw(10) << "tracked"
+            << "RMSE/PCRLB\n";
+  for (const auto* t : trials) {
+    for (const auto* s : o.sols) {
+      const Cell& c = cells.at({t->id, s->name});
+      const Interval i = interval(c.rmse);
+      st << t->id << "," << s->name << "," << i.n << "," << fmt(i.mean) << "," << fmt(i.half) << ","
+         << fmt(mean(c.fixes), 1) << "," << fmt(mean(c.tracked), 4) << "," << fmt(c.pcrlb_sum / i.n) << ","
+         << fmt(mean(c.ratio)) << "," << fmt(t->thesis.lbl_rmse_m, 1) << "," << fmt(t->thesis.uuv_rmse_m, 1)
+         << "\n";
+      std::cout << std::setw(6) << t->id << std::setw(12) << s->name << std::setw(22)
+                << (fmt(i.mean, 1) + " +- " + (std::isfinite(i.half) ? fmt(i.half, 1) : "n/a")) << std::setw(12)
+                << fmt(mean(c.fixes), 1) << std::setw(10) << fmt(mean(c.tracked), 3) << fmt(mean(c.ratio), 2)
+                << "\n";
+    }
+    for (const auto& [team, beacons] :
+         {std::pair<std::string, std::string>{"uuv", "lbl"}, {"uuv-ranges", "lbl-ranges"}}) {
+      const auto a = cells.find({t->id, team}), b = cells.find({t->id, beacons});
+      if (a == cells.end() || b == cells.end()) continue;
+      const Interval ia = interval(a->second.rmse), ib = interval(b->second.rmse);
+      const std::string v =
+          verdict(a->second, b->second, team == "uuv" ? "UUV" : "UUV-ranges", team == "uuv" ? "LBL" : "LBL-ranges");
+      vd << t->id << "," << team << "_vs_" << beacons << "," << fmt(ia.mean) << "," << fmt(ia.half) << ","
+         << fmt(mean(a->second.fixes), 1) << "," << fmt(ib.mean) << "," << fmt(ib.half) << ","
+         << fmt(mean(b->second.fixes), 1) << "," << v << "\n";
+      std::cout << "      " << team << " vs " << beacons << ": " << v << "\n";
+    }
+  }
+  writeAtomically(out / "stats.csv", st.str());
+  writeAtomically(out / "verdicts.csv", vd.str());
+}
+
+/** The output files, in run order; the summary's path. */
+fs::path writeOutputs(const Options& o, const std::vector<const TrialSpec*>& trials, const std::vector<Run>& runs,
+                      const std::vector<RunResult>& results) {
+  fs::create_directories(o.out);
+  const std::string suffix =
+      o.shard_n == 1 ? std::string() : "_shard" + std::to_string(o.shard_i) + "of" + std::to_string(o.shard_n);
+  if (o.write_runs) {
+    fs::create_directories(fs::path(o.out) / "runs");
+    for (std::size_t r = 0; r < runs.size(); ++r)
+      writeAtomically(fs::path(o.out) / "runs" /
+                          ("trial" + std::to_string(runs[r].trial->id) + "_" + runs[r].solution->name + "_seed" +
+                           std::to_string(runs[r].seed) + ".csv"),
+                      results[r].samples_csv);
+  }
+  const fs::path summary = fs::path(o.out) / ("summary" + suffix + ".csv");
+  const Cells cells = writeSummary(summary, runs, results);
+  if (o.shard_n == 1) writeStatsAndVerdicts(fs::path(o.out), trials, o, cells);
+  return summary;
+}
+
+}  // namespace
+
 int snrTable(const TrialSet& set);
 int detectionTable(const TrialSet& set);
 
 int main(int argc, char** argv) {
   try {
-    po::options_description desc("Options");
-    std::vector<std::string> trial_opts;
-    std::string solution = "lbl", seeds_s = "1", seed_base_s = "1", threads_s = "1", shard_s = "0/1";
-    std::string trials_file, out = "tracking_results";
-    desc.add_options()("help,h", "this help")("trial", po::value<std::vector<std::string>>(&trial_opts),
-                                              "trial id(s) K[,K2,..] (repeatable)")("all", "all trials of the file")(
-        "solution", po::value<std::string>(&solution),
-        "comma list of lbl | uuv | lbl-ranges | uuv-ranges, or both (= lbl,uuv), all (default lbl)")(
-        "seeds", po::value<std::string>(&seeds_s), "seeds per trial/solution, 1..10000 (default 1)")(
-        "seed-base", po::value<std::string>(&seed_base_s), "first seed, 0..2^63 (default 1)")(
-        "threads", po::value<std::string>(&threads_s), "worker threads, 1..64 (default 1)")(
-        "trials-file", po::value<std::string>(&trials_file),
-        "trials YAML (default $(find tracking_planner)/config/trials.yaml, the shipped config/tracking)")(
-        "shard", po::value<std::string>(&shard_s), "i/n: run only runs with index % n == i")(
-        "out", po::value<std::string>(&out), "output directory (default tracking_results)")(
-        "no-runs", "do not write the per-run CSVs")("no-progress", "no progress bar")(
-        "snr-table",
-        "print per environment the one-way SNR at 6 km beside the thesis column and the "
-        "predicted detection ranges, and exit")(
-        "detection-table", "print SNR, P_D, P_F, P(target echo), comm link vs range per environment and exit")(
-        "check-args",
-        "validate every argument and the files it names, then exit (0) without running or writing anything");
-    const po::variables_map vm = cli::parse(argc, argv, desc);
-    if (vm.count("help")) {
-      std::cout << kUsage << desc << "\n";
-      return 0;
-    }
-    const int seeds = static_cast<int>(cli::parseCount("seeds", seeds_s, 1, 10000));
-    const std::uint64_t seed_base = cli::parseCount("seed-base", seed_base_s, 0, std::uint64_t(1) << 63);
-    const int threads = static_cast<int>(cli::parseCount("threads", threads_s, 1, 64));
-    int shard_i = 0, shard_n = 1;
-    {
-      const auto p = shard_s.find('/');
-      if (p == std::string::npos) cli::bad("shard", shard_s, "expected i/n");
-      shard_i = static_cast<int>(cli::parseCount("shard", shard_s.substr(0, p), 0, 1000000));
-      shard_n = static_cast<int>(cli::parseCount("shard", shard_s.substr(p + 1), 1, 1000000));
-      if (shard_i >= shard_n) cli::bad("shard", shard_s, "needs 0 <= i < n");
-    }
-    std::vector<int> ids;
-    for (const auto& t : trial_opts)
-      for (const auto& tok : cli::splitList("trial", t))
-        ids.push_back(static_cast<int>(cli::parseCount("trial", tok, 0, 1000000)));
-    std::vector<const SolutionSpec*> sols;
-    {
-      std::string s = solution;
-      if (s == "both") s = "lbl,uuv";
-      if (s == "all") s = "lbl,uuv,lbl-ranges,uuv-ranges";
-      for (const auto& tok : cli::splitList("solution", s)) {
-        const SolutionSpec* f = nullptr;
-        for (const auto& k : knownSolutions())
-          if (k.name == tok) f = &k;
-        if (!f) cli::bad("solution", tok, "expected lbl | uuv | lbl-ranges | uuv-ranges | both | all");
-        if (std::find(sols.begin(), sols.end(), f) == sols.end()) sols.push_back(f);
-      }
-    }
-
-    if (trials_file.empty()) trials_file = defaultConfigDir() + "/trials.yaml";  // found at run time
-    const TrialSet set = loadTrials(trials_file);
-    const bool check_args = vm.count("check-args") > 0;
-    if (check_args && (vm.count("snr-table") || vm.count("detection-table"))) return 0;
-    if (vm.count("snr-table")) return snrTable(set);
-    if (vm.count("detection-table")) return detectionTable(set);
-    const bool all = vm.count("all") > 0;
-    if (!all && ids.empty()) throw cli::UsageError("give --trial K or --all (see --help)");
-    std::vector<const TrialSpec*> trials;
-    if (all) {
-      for (const auto& t : set.trials) trials.push_back(&t);
-    } else {
-      for (int id : ids) {
-        try {
-          trials.push_back(&set.byId(id));
-        } catch (const std::out_of_range& e) {
-          throw std::invalid_argument(std::string("--trial: ") + e.what());
-        }
-      }
-    }
-    // Resolve every configuration before anything runs or is written.
-    std::map<std::pair<int, double>, std::shared_ptr<const DetectionModel>> detection_cache;
-    for (const auto* t : trials)
-      for (const auto* s : sols) {
-        const TrackingMissionConfig c = configFor(*t, *s);
-        try {
-          c.validate();
-          makePlanner(c.planner, c);
-        } catch (const std::exception& e) {
-          throw std::invalid_argument("trial " + std::to_string(t->id) + " (" + s->name + "): " + e.what());
-        }
-        if (check_args) continue;
-        auto& det = detection_cache[{c.detection_dof, c.detection_prior}];
-        if (!det) det = makeInformationOptimalDetectionModel(c.detection_dof, c.detection_prior);
-      }
-
-    if (check_args) return 0;
-    std::vector<Run> runs;
-    std::size_t index = 0;
-    for (const auto* t : trials)
-      for (const auto* s : sols)
-        for (int k = 0; k < seeds; ++k, ++index)
-          if (static_cast<int>(index % shard_n) == shard_i) runs.push_back({t, s, seed_base + k});
-
-    const bool write_runs = vm.count("no-runs") == 0, show_progress = vm.count("no-progress") == 0;
-    std::vector<RunResult> results(runs.size());
-    std::atomic<std::size_t> next{0}, done{0};
-    std::mutex progress_mutex;
+    Options o;
+    if (!parseOptions(argc, argv, o)) return 0;
+    const TrialSet set = loadTrials(o.trials_file);
+    if (o.check_args && (o.snr_table || o.detection_table)) return 0;
+    if (o.snr_table) return snrTable(set);
+    if (o.detection_table) return detectionTable(set);
+    const std::vector<const TrialSpec*> trials = selectTrials(set, o);
+    const DetectionCache detection_cache = resolveConfigs(trials, o);
+    if (o.check_args) return 0;
+    const std::vector<Run> runs = makeRuns(trials, o);
     const auto t0 = std::chrono::steady_clock::now();
-    auto worker = [&]() {
-      for (std::size_t r; (r = next.fetch_add(1)) < runs.size();) {
-        const TrackingMissionConfig c = configFor(*runs[r].trial, *runs[r].solution);
-        results[r] = runOne(runs[r], detection_cache.at({c.detection_dof, c.detection_prior}), write_runs);
-        const std::size_t d = ++done;
-        if (show_progress) {
-          std::lock_guard<std::mutex> lock(progress_mutex);
-          const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          std::cerr << "\r" << d << "/" << runs.size() << " runs, " << std::fixed << std::setprecision(0) << el
-                    << " s elapsed, ETA " << (el / d * (runs.size() - d)) << " s   " << std::flush;
-        }
-      }
-    };
-    {
-      std::vector<std::thread> pool;
-      const int n = std::min<int>(threads, std::max<std::size_t>(runs.size(), 1));
-      try {
-        for (int i = 1; i < n; ++i) pool.emplace_back(worker);
-      } catch (const std::system_error& e) {
-        next = runs.size();  // stop the started workers after their current run
-        for (auto& th : pool) th.join();
-        throw std::runtime_error(std::string("--threads: cannot start a worker thread (") + e.what() + ")");
-      }
-      worker();
-      for (auto& th : pool) th.join();
-    }
+    const std::vector<RunResult> results = runAll(runs, detection_cache, o);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (show_progress) std::cerr << "\n";
-    int failures = 0;
-    for (std::size_t r = 0; r < runs.size(); ++r) {
-      if (!results[r].ok) {
-        ++failures;
-        std::cerr << "trial " << runs[r].trial->id << " " << runs[r].solution->name << " seed " << runs[r].seed
-                  << " failed: " << results[r].error << "\n";
-      }
-    }
+    const int failures = reportFailures(runs, results);
     if (failures) {
       std::cerr << "tracking_trials: " << failures << " of " << runs.size() << " runs failed; nothing written\n";
       return 2;
     }
-
-    // Outputs, in run order.
-    fs::create_directories(out);
-    const std::string suffix =
-        shard_n == 1 ? std::string() : "_shard" + std::to_string(shard_i) + "of" + std::to_string(shard_n);
-    if (write_runs) {
-      fs::create_directories(fs::path(out) / "runs");
-      for (std::size_t r = 0; r < runs.size(); ++r)
-        writeAtomically(fs::path(out) / "runs" /
-                            ("trial" + std::to_string(runs[r].trial->id) + "_" + runs[r].solution->name + "_seed" +
-                             std::to_string(runs[r].seed) + ".csv"),
-                        results[r].samples_csv);
-    }
-    std::ostringstream summary;
-    summary << "trial,solution,seed,rmse_m,mean_error_m,pcrlb_rmse_m,rmse_over_pcrlb,final_error_m,"
-               "duration_s,time_first_fix_s,pings,target_echoes,false_alarms,misses,dropped,cycles,"
-               "fixes,degenerate,rejected,reinits,tracked_share,policy,mode,thesis_lbl_rmse_m,"
-               "thesis_uuv_rmse_m\n";
-    std::map<std::pair<int, std::string>, Cell> cells;
-    for (std::size_t r = 0; r < runs.size(); ++r) {
-      summary << results[r].summary_row;
-      Cell& c = cells[{runs[r].trial->id, runs[r].solution->name}];
-      const MissionSummary& s = results[r].s;
-      c.rmse.push_back(s.rmse_m);
-      c.fixes.push_back(s.tracker.fixes);
-      c.tracked.push_back(results[r].tracked_share);
-      if (s.pcrlb_rmse_m > 0) c.ratio.push_back(s.rmse_m / s.pcrlb_rmse_m);
-      c.pcrlb_sum += s.pcrlb_rmse_m;
-    }
-    writeAtomically(fs::path(out) / ("summary" + suffix + ".csv"), summary.str());
-    if (shard_n == 1) {
-      std::ostringstream st, vd;
-      st << "trial,solution,runs,rmse_mean_m,rmse_ci95_m,fixes_per_run,tracked_share,pcrlb_rmse_m,"
-            "rmse_over_pcrlb,thesis_lbl_rmse_m,thesis_uuv_rmse_m\n";
-      vd << "trial,comparison,team_rmse_m,team_ci95_m,team_fixes,beacons_rmse_m,beacons_ci95_m,"
-            "beacons_fixes,verdict\n";
-      std::cout << std::left << std::setw(6) << "trial" << std::setw(12) << "solution" << std::setw(22)
-                << "RMSE mean +- 95% (m)" << std::setw(12) << "fixes/run" << std::setw(10) << "tracked"
-                << "RMSE/PCRLB\n";
-      for (const auto* t : trials) {
-        for (const auto* s : sols) {
-          const Cell& c = cells.at({t->id, s->name});
-          const Interval i = interval(c.rmse);
-          st << t->id << "," << s->name << "," << i.n << "," << fmt(i.mean) << "," << fmt(i.half) << ","
-             << fmt(mean(c.fixes), 1) << "," << fmt(mean(c.tracked), 4) << "," << fmt(c.pcrlb_sum / i.n) << ","
-             << fmt(mean(c.ratio)) << "," << fmt(t->thesis.lbl_rmse_m, 1) << "," << fmt(t->thesis.uuv_rmse_m, 1)
-             << "\n";
-          std::cout << std::setw(6) << t->id << std::setw(12) << s->name << std::setw(22)
-                    << (fmt(i.mean, 1) + " +- " + (std::isfinite(i.half) ? fmt(i.half, 1) : "n/a")) << std::setw(12)
-                    << fmt(mean(c.fixes), 1) << std::setw(10) << fmt(mean(c.tracked), 3) << fmt(mean(c.ratio), 2)
-                    << "\n";
-        }
-        for (const auto& [team, beacons] :
-             {std::pair<std::string, std::string>{"uuv", "lbl"}, {"uuv-ranges", "lbl-ranges"}}) {
-          const auto a = cells.find({t->id, team}), b = cells.find({t->id, beacons});
-          if (a == cells.end() || b == cells.end()) continue;
-          const Interval ia = interval(a->second.rmse), ib = interval(b->second.rmse);
-          const std::string v =
-              verdict(a->second, b->second, team == "uuv" ? "UUV" : "UUV-ranges", team == "uuv" ? "LBL" : "LBL-ranges");
-          vd << t->id << "," << team << "_vs_" << beacons << "," << fmt(ia.mean) << "," << fmt(ia.half) << ","
-             << fmt(mean(a->second.fixes), 1) << "," << fmt(ib.mean) << "," << fmt(ib.half) << ","
-             << fmt(mean(b->second.fixes), 1) << "," << v << "\n";
-          std::cout << "      " << team << " vs " << beacons << ": " << v << "\n";
-        }
-      }
-      writeAtomically(fs::path(out) / "stats.csv", st.str());
-      writeAtomically(fs::path(out) / "verdicts.csv", vd.str());
-    }
-    std::cerr << "wrote " << (fs::path(out) / ("summary" + suffix + ".csv")).string() << " (" << runs.size()
-              << " runs, " << threads << " thread(s), " << fmt(wall, 1) << " s wall)\n";
+    const fs::path summary = writeOutputs(o, trials, runs, results);
+    std::cerr << "wrote " << summary.string() << " (" << runs.size() << " runs, " << o.threads << " thread(s), "
+              << fmt(wall, 1) << " s wall)\n";
     return 0;
   } catch (const cli::UsageError& e) {
     return cli::usageError("tracking_trials", e);
