@@ -99,7 +99,8 @@ BENCHMARK(BM_QLearningThreeUuvs)->Unit(benchmark::kMillisecond);
 void BM_PlannerConstruction(benchmark::State& state) {
   Fixture& f = fixture();
   for (auto _ : state) {
-    tp::CollaborativeQLearningPlanner p(tp::CollaborativeQLearningConfig(), f.payout);  // builds the SNR -> payout table
+    tp::CollaborativeQLearningPlanner p(tp::CollaborativeQLearningConfig(),
+                                        f.payout);  // builds the SNR -> payout table
     benchmark::DoNotOptimize(&p);
   }
 }

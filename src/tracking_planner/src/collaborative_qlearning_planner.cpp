@@ -74,10 +74,8 @@ SnrFunction channelSnr(const AcousticChannel& channel) {
 
 // Eq. 4.24 (n = 1) / Eq. 4.30: single-pass information payout [bits].
 PayoutFunction informationPayout(double detection_dof) {
-  return [opt = std::make_shared<search_planner::OperatingPointOptimizer>(detection_dof)](double snr_linear,
-                                                                                          double prior) {
-    return opt->optimise(snr_linear, prior, 1).info_bits;
-  };
+  return [opt = std::make_shared<search_planner::OperatingPointOptimizer>(detection_dof)](
+             double snr_linear, double prior) { return opt->optimise(snr_linear, prior, 1).info_bits; };
 }
 
 }  // namespace
@@ -405,8 +403,9 @@ std::vector<LookaheadLevel> CollaborativeQLearningPlanner::levelsFor(const TeamP
   const ParticleFilter* f = request.filter;
   ParticlePredictor particles;
   if (config_.lookahead.particles_per_level > 0) particles = [f](double h) { return f->predictParticles(h); };
-  return tracking_planner::predictLevels([f](double h) { return f->predictMean(h); }, particles, request.target.speed_mps,
-                       request.target.heading_rad, request.t_s, cellCrossingTime(), config_.lookahead.num_levels);
+  return tracking_planner::predictLevels([f](double h) { return f->predictMean(h); }, particles,
+                                         request.target.speed_mps, request.target.heading_rad, request.t_s,
+                                         cellCrossingTime(), config_.lookahead.num_levels);
 }
 
 std::optional<TeamPlan> CollaborativeQLearningPlanner::plan(const TeamPlanRequest& request) {

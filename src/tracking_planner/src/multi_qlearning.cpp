@@ -347,13 +347,11 @@ std::vector<double> geodesicDistanceToGoal(const PayoutMap& map, const CellIndex
   return d;
 }
 
-MultiQLearner::MultiQLearner(const MultiQLearningConfig& config) : config_(config) {
-  config_.validate();
-}
+MultiQLearner::MultiQLearner(const MultiQLearningConfig& config) : config_(config) { config_.validate(); }
 
 std::vector<UuvPath> MultiQLearner::plan(const std::vector<PayoutMap>& maps,
-                                                 const std::vector<Eigen::Vector2d>& uuv_positions_m,
-                                                 const std::vector<CellIndex>& goals, std::mt19937_64& rng) const {
+                                         const std::vector<Eigen::Vector2d>& uuv_positions_m,
+                                         const std::vector<CellIndex>& goals, std::mt19937_64& rng) const {
   require(uuv_positions_m.size() == goals.size(), "uuv_positions_m and goals differ in size");
   std::vector<UuvPath> out;
   out.reserve(goals.size());
@@ -365,7 +363,7 @@ std::vector<UuvPath> MultiQLearner::plan(const std::vector<PayoutMap>& maps,
 }
 
 UuvPath MultiQLearner::planOne(const std::vector<PayoutMap>& maps, const Eigen::Vector2d& uuv_position_m,
-                                       const CellIndex& goal, std::mt19937_64& rng) const {
+                               const CellIndex& goal, std::mt19937_64& rng) const {
   checkPlanInputs(maps, uuv_position_m, goal);
   const Problem P = makeProblem(maps, uuv_position_m, goal, config_);
   UuvPath result;

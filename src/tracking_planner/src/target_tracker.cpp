@@ -106,8 +106,9 @@ void TargetTracker::fuseCycle(int cycle, double t_fuse) {
   if (r.anchors.empty() && !sensor_model) return;
   if (!r.anchors.empty()) r.t_meas /= static_cast<double>(r.anchors.size());
   const TrackerState s = filter_.state();
-  const Eigen::Vector2d shift = config_.compensate_delay ? Eigen::Vector2d(s.velocity * std::max(0.0, t_fuse - r.t_meas))
-                                                         : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d shift = config_.compensate_delay
+                                    ? Eigen::Vector2d(s.velocity * std::max(0.0, t_fuse - r.t_meas))
+                                    : Eigen::Vector2d::Zero();
 
   TrilaterationResult fix;
   bool fix_ok = threeRangeFix(r, shift, fix);

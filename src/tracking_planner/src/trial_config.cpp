@@ -577,8 +577,8 @@ struct TrialContext {
   const TrackingMissionConfig& defaults;
 };
 
-/** Entry `i` of `trials:` (its id added to `ids`, a duplicate is an error): its table row (configuration, trajectory, environment, speeds)
- *  resolved in the world file, then the file's and the trial's overrides. */
+/** Entry `i` of `trials:` (its id added to `ids`, a duplicate is an error): its table row (configuration, trajectory,
+ * environment, speeds) resolved in the world file, then the file's and the trial's overrides. */
 TrialSpec readTrial(const YAML::Node& t, std::size_t i, const TrialContext& x, std::set<int>& ids) {
   std::string where = x.trials_file + ": trials[" + std::to_string(i) + "]";
   checkKeys(t, where,
@@ -605,8 +605,7 @@ TrialSpec readTrial(const YAML::Node& t, std::size_t i, const TrialContext& x, s
   c.sensor_positions = points(conf, x.world_file + ": configurations." + spec.configuration_name);
   const YAML::Node traj = x.world["trajectories"][spec.trajectory_name];
   if (!traj) fail(where, "unknown trajectory '" + spec.trajectory_name + "'");
-  c.trajectory =
-      readTrajectory(traj, spec.trajectory_name, x.world_file + ": trajectories." + spec.trajectory_name);
+  c.trajectory = readTrajectory(traj, spec.trajectory_name, x.world_file + ": trajectories." + spec.trajectory_name);
   const YAML::Node env = x.world["environments"][spec.environment_name];
   if (!env) fail(where, "unknown environment '" + spec.environment_name + "'");
   applyAcoustics(env, c.acoustics, x.world_file + ": environments." + spec.environment_name);

@@ -426,12 +426,10 @@ void writeStatsAndVerdicts(const fs::path& out, const std::vector<const TrialSpe
       const Interval i = interval(c.rmse);
       st << t->id << "," << s->name << "," << i.n << "," << fmt(i.mean) << "," << fmt(i.half) << ","
          << fmt(mean(c.fixes), 1) << "," << fmt(mean(c.tracked), 4) << "," << fmt(c.pcrlb_sum / i.n) << ","
-         << fmt(mean(c.ratio)) << "," << fmt(t->thesis.lbl_rmse_m, 1) << "," << fmt(t->thesis.uuv_rmse_m, 1)
-         << "\n";
+         << fmt(mean(c.ratio)) << "," << fmt(t->thesis.lbl_rmse_m, 1) << "," << fmt(t->thesis.uuv_rmse_m, 1) << "\n";
       std::cout << std::setw(6) << t->id << std::setw(12) << s->name << std::setw(22)
                 << (fmt(i.mean, 1) + " +- " + (std::isfinite(i.half) ? fmt(i.half, 1) : "n/a")) << std::setw(12)
-                << fmt(mean(c.fixes), 1) << std::setw(10) << fmt(mean(c.tracked), 3) << fmt(mean(c.ratio), 2)
-                << "\n";
+                << fmt(mean(c.fixes), 1) << std::setw(10) << fmt(mean(c.tracked), 3) << fmt(mean(c.ratio), 2) << "\n";
     }
     for (const auto& [team, beacons] :
          {std::pair<std::string, std::string>{"uuv", "lbl"}, {"uuv-ranges", "lbl-ranges"}}) {

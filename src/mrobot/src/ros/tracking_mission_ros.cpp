@@ -167,10 +167,11 @@ void TrackingMissionRos::configure() {
   pnh_.param("evaluate", evaluate, evaluate);
   if (evaluate) truth_sub_ = nh_.subscribe("target/ground_truth/odom", 10, &TrackingMissionRos::onTruth, this);
   scenario_sub_ = nh_.subscribe("tracking/scenario_start", 1, &TrackingMissionRos::onScenario, this);
-  ROS_INFO_STREAM_NAMED("tracking", "mrobot tracking: trial "
-                                        << config_.trial_id << " (" << config_.description << "), solution " << solution
-                                        << ", planner " << lead_->planner().name() << ", seed " << seed_ << ", duration "
-                                        << duration_s_ << " s" << (lockstep_ ? ", lockstep with the sim clock" : ""));
+  ROS_INFO_STREAM_NAMED("tracking", "mrobot tracking: trial " << config_.trial_id << " (" << config_.description
+                                                              << "), solution " << solution << ", planner "
+                                                              << lead_->planner().name() << ", seed " << seed_
+                                                              << ", duration " << duration_s_ << " s"
+                                                              << (lockstep_ ? ", lockstep with the sim clock" : ""));
 }
 
 bool TrackingMissionRos::toState(const nav_msgs::Odometry& m, State& out) {

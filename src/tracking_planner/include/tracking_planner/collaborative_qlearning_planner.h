@@ -95,10 +95,10 @@ ReplanDecision evaluateReplan(const ReplanConfig& config, const TrackerState& re
 
 /** The planner's parameters (Table 5.1 defaults plus the project's choices). */
 struct CollaborativeQLearningConfig {
-  LookaheadConfig lookahead;      ///< look-ahead levels and payout maps (Sec. 5.1.3, Fig. 5.3)
-  GoalSelectionConfig goals;      ///< goal selection at L_N (Fig. 5.4)
+  LookaheadConfig lookahead;       ///< look-ahead levels and payout maps (Sec. 5.1.3, Fig. 5.3)
+  GoalSelectionConfig goals;       ///< goal selection at L_N (Fig. 5.4)
   MultiQLearningConfig qlearning;  ///< Algorithm 3
-  ReplanConfig replan;            ///< replanning criteria
+  ReplanConfig replan;             ///< replanning criteria
   /**
    * Levels from the particle filter's prediction (Sec. 5.1.3: "the particle filter predicts
    * the target state at levels L_1..L_N"); false = constant-velocity prediction from the

@@ -56,8 +56,8 @@ struct TrackingMissionConfig {
   double planning_period_s = 1.0;   ///< how often the planner is asked
   double waypoint_acceptance_m = 5.0;
   Polygon boundary;
-  int detection_dof = 4;              ///< chi-squared nu of the ROC
-  double detection_prior = 0.5;       ///< prior of the information measure
+  int detection_dof = 4;         ///< chi-squared nu of the ROC
+  double detection_prior = 0.5;  ///< prior of the information measure
   /** Planner name (makePlanner) used for Solution::kUuv; YAML key `mission.policy` (the key keeps
    *  its name so that existing trials files stay valid). */
   std::string planner = "stationary";
