@@ -48,12 +48,12 @@ defaults:
     first_ping_s: 1.0
     max_duration_s: 12000.0      # cap; the mission normally ends when the target reaches end_x
     sample_period_s: 1.0         # RMSE sampled each second (Sec. 5.3)
-    planning_period_s: 1.0       # how often the UUV policy is asked for a plan
+    planning_period_s: 1.0       # how often the UUV planner is asked for a plan
     waypoint_acceptance_m: 5.0
     lead_index: 0                # UUV 1 / beacon 1 receives all reports
     detection_dof: 4             # chi-squared nu of the ROC (Eq. 4.4)
     detection_prior: 0.5         # prior of the information measure (Eq. 4.30)
-    policy: qlearning            # policy for --solution uuv when the UUVs move
+    policy: qlearning            # planner for --solution uuv when the UUVs move
   acoustics:
     frequency_khz: 24.0          # WHOI micromodem
     power_w: 100.0               # -> SL = 190.8 dB (Eq. 5.5)
@@ -107,7 +107,7 @@ defaults:
     accel_psd_m2_s3: 1.0e-4
     prior_position_sigma_m: 300.0
     prior_velocity_sigma_mps: 1.0
-  planner:                       # Table 5.1, passed verbatim to the UUV policy
+  planner:                       # Table 5.1, the qlearning planner's parameters
     max_lookahead: 7
     payout_map_m: 3000.0
     cell_m: 40.0

@@ -5,7 +5,7 @@
   <description>Thesis ch. 5: 3-UUV / LBL tracking of an evasive target. ROS-free core (sonar
     equation, acoustic channel, particle filter, trilateration, PCRLB, TrackingMission engine,
     trial configuration), the acoustic channel and tracking scenario nodes (the simulated world of a trial in ROS) and the tracking_trials batch runner. The
-    collaborative Q-learning planner plugs into the UuvMotionPolicy interface.</description>
+    collaborative Q-learning planner is a TrackingPlanner (planners.h).</description>
   <maintainer email="mrobot@example.org">mrobot developers</maintainer>
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>

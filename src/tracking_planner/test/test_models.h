@@ -2,7 +2,7 @@
 // Small independent stand-ins for the sonar equation (Eq. 5.3) and the single-pass payout
 // (Eq. 4.24), used by the planner unit tests so they check the planner's logic in isolation
 // from the acoustics/search_planner implementations (which have their own tests; the
-// integration test in test_tracking_planner.cpp uses the real ones).
+// integration test in test_collaborative_qlearning_steps.cpp uses the real ones).
 
 #include "tracking_planner/lookahead.h"
 
