@@ -5,8 +5,7 @@
   <description>Thesis ch. 5: 3-UUV / LBL tracking of an evasive target. ROS-free core (the
     particle filter, trilateration, PCRLB, TrackingMission engine, trial configuration, the
     information-optimal detection model over vehicle_sims' acoustics) and the tracking_trials
-    batch runner. The collaborative Q-learning planner plugs into the UuvMotionPolicy
-    interface.</description>
+    batch runner. The collaborative Q-learning planner is a TrackingPlanner (planners.h).</description>
   <maintainer email="mrobot@example.org">mrobot developers</maintainer>
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
