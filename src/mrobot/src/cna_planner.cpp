@@ -119,7 +119,7 @@ Vec2 CnaPlanner::propagate(const Vec2& p0, double yaw0, double heading, double s
   const double yaw_t = yaw0 + sgn * w * tt;
   // Arc at constant speed and turn rate, then straight.
   const Vec2 arc = (v / w) * Vec2(sgn * (std::sin(yaw_t) - std::sin(yaw0)), -sgn * (std::cos(yaw_t) - std::cos(yaw0)));
-  const Vec2 p_turn = p0 + arc;
+  Vec2 p_turn = p0 + arc;
   if (s <= t_turn) return p_turn;
   return p_turn + (s - t_turn) * v * Vec2(std::cos(heading), std::sin(heading));
 }
@@ -286,6 +286,7 @@ double CnaPlanner::horizonCost(const Pose2& start, double first_delta, const std
   if (B > 1)
     for (int i = 0; i < B; ++i) later[i] = -span + 2.0 * span * i / (B - 1);
   std::vector<Eigen::Matrix2d> P0;
+  P0.reserve(mates.size());
   for (const auto& m : mates) P0.push_back(m.dead_reckoning ? ekf_.at(m.name).covariance() : Eigen::Matrix2d::Zero());
   ErrorModelParams p = params_;
   // Depth-first over the heading sequences; returns the least summed cost.
@@ -329,7 +330,7 @@ HeadingOption CnaPlanner::planHorizon(const Pose2& usv, const std::vector<CnaTea
     o.cost = horizonCost(usv, o.delta_rad, mates, target, env);
     o.shadow_cost = o.cost;
   }
-  const HeadingOption best = choose(opts);
+  HeadingOption best = choose(opts);
   if (options) *options = std::move(opts);
   return best;
 }

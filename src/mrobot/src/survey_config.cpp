@@ -23,6 +23,7 @@ Vec3 vec3(const ParamSource& p, const std::string& key, const Vec3& def) {
 }  // namespace
 
 // One flat table of parameter reads, one line per field, in the order of the YAML file: long, not complex.
+// NOLINTNEXTLINE(readability-function-size)
 SurveyMissionConfig loadSurveyMissionConfig(const ParamSource& p) {
   SurveyMissionConfig c;
   p.get("target.reported.x", &c.reported_position.x());

@@ -86,7 +86,11 @@ class AprilTagDetectorNode {
     double floor = 1e-3;
     pnh.param("probability_floor", floor, floor);
     std::vector<double> cs, cd, cf;
-    if (pnh.getParam("calibration/snr", cs) | pnh.getParam("calibration/p_d", cd) | pnh.getParam("calibration/p_f", cf))
+    // all three are read, so that a calibration given in part is an error naming what is missing
+    const bool has_snr = pnh.getParam("calibration/snr", cs);
+    const bool has_p_d = pnh.getParam("calibration/p_d", cd);
+    const bool has_p_f = pnh.getParam("calibration/p_f", cf);
+    if (has_snr || has_p_d || has_p_f)
       op_ = std::make_unique<sp::CameraOperatingPoint>(cs, cd, cf, floor);  // all three or a named error
     else
       op_ = std::make_unique<sp::CameraOperatingPoint>(sp::defaultCameraOperatingPoint(floor));

@@ -38,6 +38,7 @@ EnergyQLearner::EnergyQLearner(const QLearningConfig& config) : config_(config) 
 // Kept whole: the episode loop and the greedy rollout share this call's lazily drawn Q rows
 // (row, row_max, row_arg, the 16-bit draw buffer) and run per replan; split, they would pass
 // that state on every step.
+// NOLINTNEXTLINE(readability-function-size)
 QLearningResult EnergyQLearner::learnPath(int nx, int ny, double cell_size_m, const std::vector<double>& reward,
                                           const std::vector<double>& reward_after, int start, int goal,
                                           double start_heading_rad, const EnergyModel& energy, double price,
@@ -78,7 +79,7 @@ QLearningResult EnergyQLearner::learnPath(int nx, int ny, double cell_size_m, co
     r_max = std::max(r_max, r[c]);
   }
   if (nx != grid_nx_ || ny != grid_ny_) {
-    next_.assign(static_cast<std::size_t>(n * kActions), -1);
+    next_.assign(static_cast<std::size_t>(n) * kActions, -1);
     for (int c = 0; c < n; ++c) {
       const int x = c % nx, y = c / nx;
       for (int a = 0; a < n_act; ++a) {
@@ -98,7 +99,7 @@ QLearningResult EnergyQLearner::learnPath(int nx, int ny, double cell_size_m, co
   // clearing between goals: ready_[st] == this call's generation marks the rows written. Each
   // row keeps its largest value and the first move attaining it (what a scan of the row
   // gives), updated as its values change.
-  q_.resize(static_cast<std::size_t>(n_states * kActions));
+  q_.resize(static_cast<std::size_t>(n_states) * kActions);
   row_max_.resize(static_cast<std::size_t>(n_states));
   row_arg_.resize(static_cast<std::size_t>(n_states));
   if (ready_.size() != static_cast<std::size_t>(n_states) || generation_ == std::numeric_limits<unsigned>::max()) {
@@ -112,7 +113,7 @@ QLearningResult EnergyQLearner::learnPath(int nx, int ny, double cell_size_m, co
   std::uint64_t bits = 0;
   int left_bits = 0;
   auto row = [&](int st) -> double* {
-    double* q = &q_[static_cast<std::size_t>(st * kActions)];
+    double* q = &q_[static_cast<std::size_t>(st) * kActions];
     if (ready[st] != generation) {
       ready[st] = generation;
       const int c = st / kActions;

@@ -6,6 +6,7 @@
 #include <nlopt.hpp>
 
 #include <algorithm>
+#include <cstddef>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -168,7 +169,7 @@ const double* PayoutTable::row(int i) const {
   std::call_once(r.once, [&] {
     const int N = config_.max_passes;
     const double snr = std::expm1(i * config_.snr_step);
-    r.istar.assign(static_cast<std::size_t>(config_.prior_nodes * N), 0.0);
+    r.istar.assign(static_cast<std::size_t>(config_.prior_nodes) * N, 0.0);
     double scan_pd[kScanPoints];
     for (int s = 0; s < kScanPoints; ++s)
       scan_pd[s] = chiSquaredQ(optimizer_.scan_threshold_[s] / (snr + 1.0), config_.nu);
@@ -201,7 +202,7 @@ void PayoutTable::istar(double snr, double prior, double* out) const {
   int i0, j0;
   double wu, wt;
   locate(snr, prior, i0, wu, j0, wt);
-  const int N = config_.max_passes;
+  const std::ptrdiff_t N = config_.max_passes;  // an index stride: products of it are pointer offsets
   const double* a = row(i0);
   const double* b = row(i0 + 1);
   const double w00 = (1 - wu) * (1 - wt), w01 = (1 - wu) * wt, w10 = wu * (1 - wt), w11 = wu * wt;
@@ -229,7 +230,7 @@ double PayoutTable::singlePassPayout(double snr, double prior) const {
   int i0, j0;
   double wu, wt;
   locate(snr, prior, i0, wu, j0, wt);
-  const int N = config_.max_passes;
+  const std::ptrdiff_t N = config_.max_passes;  // an index stride: products of it are pointer offsets
   const double* a = row(i0);
   const double* b = row(i0 + 1);
   return (1 - wu) * ((1 - wt) * a[j0 * N] + wt * a[(j0 + 1) * N]) + wu * ((1 - wt) * b[j0 * N] + wt * b[(j0 + 1) * N]);
@@ -269,7 +270,7 @@ void PayoutTable::singlePassPayoutMap(const std::vector<double>& snr, const std:
   }
   for (int i = i_lo; i <= i_hi + 1; ++i) row(i);  // built (from here on, rows_[i].istar is read directly)
   const Row* rows = rows_.get();
-  const int N = config_.max_passes;
+  const std::ptrdiff_t N = config_.max_passes;  // an index stride: products of it are pointer offsets
   const double t_scale = config_.prior_nodes - 1;
   const int last_j0 = config_.prior_nodes - 2;
   for (std::size_t k = 0; k < n; ++k) {

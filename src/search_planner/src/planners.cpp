@@ -13,9 +13,9 @@ PayoutMatrix::PayoutMatrix(const SearchGrid& grid, const std::vector<double>& be
     : cells_(grid.cellCount()), passes_(table.maxPasses()) {
   if (static_cast<int>(belief.size()) != cells_)
     throw std::invalid_argument("belief: size must equal the grid's cell count");
-  values_.resize(static_cast<std::size_t>(cells_ * passes_));
+  values_.resize(static_cast<std::size_t>(cells_) * passes_);
   for (int c = 0; c < cells_; ++c)
-    table.payouts(grid.snr(c), belief[c], &values_[static_cast<std::size_t>(c * passes_)]);
+    table.payouts(grid.snr(c), belief[c], &values_[static_cast<std::size_t>(c) * passes_]);
 }
 
 double PayoutMatrix::cumulative(int cell, int k) const {

@@ -1,6 +1,7 @@
 #include "search_planner/q_learning.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -125,8 +126,8 @@ void QLearner::prepareGrid(int nx, int ny) {
   const int n_act = config_.eight_connected ? 8 : 4;
   if (nx == grid_nx_ && ny == grid_ny_) return;
   const int n = nx * ny;
-  next_.assign(static_cast<std::size_t>(n * kActions), -1);
-  valid_.assign(static_cast<std::size_t>(n * kActions), 0);
+  next_.assign(static_cast<std::size_t>(n) * kActions, -1);
+  valid_.assign(static_cast<std::size_t>(n) * kActions, 0);
   n_valid_.assign(static_cast<std::size_t>(n), 0);
   for (int c = 0; c < n; ++c) {
     const int x = c % nx, y = c / nx;
@@ -154,7 +155,7 @@ template <int kMoves>
 void QLearner::initTables(const std::vector<double>& reward, const std::vector<double>* reward_after, LearnerRng& rng) {
   const int n = call_.n;
   const int* next = next_.data();
-  q_.assign(static_cast<std::size_t>(n * kActions), -std::numeric_limits<double>::infinity());
+  q_.assign(static_cast<std::size_t>(n) * kActions, -std::numeric_limits<double>::infinity());
   r_.resize(static_cast<std::size_t>(n));
   r_again_.resize(static_cast<std::size_t>(n));
   double r_max = 0.0;
@@ -176,8 +177,8 @@ void QLearner::initTables(const std::vector<double>& reward, const std::vector<d
   row_max_.resize(static_cast<std::size_t>(n));
   row_arg_.resize(static_cast<std::size_t>(n));
   for (int c = 0; c < n; ++c) {
-    row_max_[c] = maxOf<kMoves>(q_.data() + c * kActions);
-    row_arg_[c] = argmaxOf<kMoves>(q_.data() + c * kActions);
+    row_max_[c] = maxOf<kMoves>(q_.data() + static_cast<std::ptrdiff_t>(c) * kActions);
+    row_arg_[c] = argmaxOf<kMoves>(q_.data() + static_cast<std::ptrdiff_t>(c) * kActions);
   }
   // A cell entered in episode k (stamp k + 1) pays r_again for the rest of that episode.
   entered_.assign(static_cast<std::size_t>(n), 0);
@@ -208,7 +209,7 @@ bool QLearner::greedyPath(std::vector<int>& path) {
   while (s != goal) {
     double m = ninf;
     double val[kActions];
-    const double* q = q_.data() + s * kActions;
+    const double* q = q_.data() + static_cast<std::ptrdiff_t>(s) * kActions;
     for (int a = 0; a < kMoves; ++a) {
       const int s2 = next[s * kActions + a];
       val[a] = ninf;
@@ -267,7 +268,7 @@ QLearner::Episode QLearner::runEpisode(int s, int stamp, LearnerRng& rng) {
       a = row_arg[s];  // exploitation: the first move of largest value (invalid: -inf)
     const int s2 = next[s * kActions + a];
     const double future = (s2 == goal) ? 0.0 : row_max[s2];
-    double* q_s = Q + s * kActions;
+    double* q_s = Q + static_cast<std::ptrdiff_t>(s) * kActions;
     const double q = q_s[a];
     const double r_now = entered[s2] == stamp ? r_again[s2] : r[s2];
     const double updated = keep * q + alpha * (r_now + gamma * future);  // Eq. 4.32

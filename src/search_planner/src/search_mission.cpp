@@ -58,6 +58,7 @@ void rejectUnknown(const YAML::Node& node, const std::string& prefix, const std:
 }
 
 // One flat table of key reads per YAML section, each section closed by its unknown-key check: long, not complex.
+// NOLINTNEXTLINE(readability-function-size)
 MissionConfig overlay(const YAML::Node& root, const MissionConfig& base) {
   MissionConfig c = base;
   if (!root || root.IsNull()) return c;
@@ -248,7 +249,7 @@ SearchMission::SearchMission(const MissionConfig& config, SearchGrid grid, std::
   pose_.heading_rad = config_.start_heading_rad;
   // The budget is the boustrophedon sweeps from cell 0 heading east (the thesis study).
   budget_ = boustrophedonBudget(grid_, energy_model_, config_.sweeps);
-  samples_.push_back(MissionSample());
+  samples_.emplace_back();
 }
 
 bool SearchMission::segmentComplete() const { return plan_pos_ >= plan_.size(); }

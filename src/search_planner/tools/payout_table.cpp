@@ -98,7 +98,7 @@ std::string writeRange(const OperatingPointOptimizer& opt, const SnrRange& r, do
                        const std::string& out_dir) {
   std::error_code ec;
   fs::create_directories(out_dir, ec);  // a failure shows as the CSV's error, naming the file
-  const std::string csv = out_dir + "/payout_vs_visits.csv";
+  std::string csv = out_dir + "/payout_vs_visits.csv";
   std::optional<vehicle_sims::AtomicFile> f;
   try {
     f.emplace(csv);

@@ -42,6 +42,7 @@ static void BM_ParticleFilterUpdateRanges(benchmark::State& st) {
     t += 10.0;
     z += Eigen::Vector2d(10.0, 2.0);
     std::vector<RangeObservation> obs;
+    obs.reserve(s.size());
     for (const auto& a : s) obs.push_back({a, (z - a).norm(), 1.0});
     pf.predictTo(t);
     pf.updateRanges(obs);
@@ -54,6 +55,7 @@ static void BM_Trilaterate(benchmark::State& st) {
   const std::vector<Eigen::Vector2d> s{{700, 700}, {700, 2700}, {2000, 2000}};
   const Eigen::Vector2d t(1200, 1500);
   std::vector<double> r;
+  r.reserve(s.size());
   for (const auto& a : s) r.push_back((t - a).norm() + 0.5);
   for (auto _ : st) benchmark::DoNotOptimize(trilaterate(s, r));
 }

@@ -14,11 +14,6 @@ const TrackingMissionConfig& validated(const TrackingMissionConfig& c) {
   return c;
 }
 
-std::shared_ptr<const DetectionModel> orDefault(std::shared_ptr<const DetectionModel> d,
-                                                const TrackingMissionConfig& c) {
-  return d ? d : makeInformationOptimalDetectionModel(c.detection_dof, c.detection_prior);
-}
-
 constexpr double kEps = 1e-9;
 
 }  // namespace
@@ -28,8 +23,9 @@ TrackingMission::TrackingMission(const TrackingMissionConfig& config, std::uint6
                                  std::shared_ptr<const DetectionModel> detection)
     : config_(validated(config)),
       seed_(seed),
-      lead_(config_, seed, std::move(planner), orDefault(detection, config_)),
-      channel_(config_.acoustics, config_.channel, orDefault(detection, config_)),
+      lead_(config_, seed, std::move(planner), std::move(detection)),
+      // the world draws with the lead's own detection model (the given one or its default)
+      channel_(config_.acoustics, config_.channel, lead_.sensorModel().detectionPtr()),
       pcrlb_(config_.pcrlb),
       channel_rng_(deriveSeed(seed, SeedStream::kChannel)) {
   duration_ = lead_.duration();

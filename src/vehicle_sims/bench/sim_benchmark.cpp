@@ -22,7 +22,7 @@ vs::World makeWorld(int n) {
   for (int i = 0; i < n; ++i) {
     vs::VehicleConfig c;
     c.name = "v" + std::to_string(i);
-    c.seed = static_cast<std::uint64_t>(i + 1);
+    c.seed = static_cast<std::uint64_t>(i) + 1;
     const int kind = i % 4;
     c.initial_pose = vs::Pose{100.0 * i, 0.0, 0.0, 0.0};
     if (kind == 0 || kind == 3 || n == 1) {
@@ -30,9 +30,10 @@ vs::World makeWorld(int n) {
       c.initial_pose.z = -10.0;
       auto& v = w.add(c);
       std::vector<vs::Waypoint> wps;
+      wps.reserve(200);
       for (int k = 0; k < 200; ++k)
-        wps.push_back(vs::Waypoint{100.0 * i + (k % 2 ? 320.0 : 0.0), 40.0 * (k / 2), -10.0, 5.0, 0.0,
-                                   static_cast<std::uint32_t>(k), false});
+        wps.push_back(vs::Waypoint{100.0 * i + (k % 2 ? 320.0 : 0.0), 40.0 * static_cast<double>(k / 2), -10.0, 5.0,
+                                   0.0, static_cast<std::uint32_t>(k), false});
       v.setWaypoints(wps);
     } else if (kind == 1) {
       c.type = vs::VehicleType::Usv;

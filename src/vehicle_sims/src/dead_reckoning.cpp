@@ -9,8 +9,7 @@
 
 namespace vehicle_sims {
 
-DeadReckoning::DeadReckoning(const DeadReckoningConfig& config, std::mt19937_64 rng)
-    : cfg_(config), rng_(std::move(rng)) {
+DeadReckoning::DeadReckoning(const DeadReckoningConfig& config, std::mt19937_64 rng) : cfg_(config), rng_(rng) {
   cfg_.validate();
   reset(0.0, 0.0);
 }

@@ -11,7 +11,7 @@ Uuv::Uuv(std::string name, const UuvConfig& config, const Pose& initial, std::mt
     : Vehicle(std::move(name), initial, validated(config).acceptance_radius_m),
       cfg_(config),
       limits_{config.max_speed_mps, config.min_speed_mps, config.max_turn_rate_rad_s, config.max_accel_mps2},
-      dr_(config.dead_reckoning, std::move(rng)) {
+      dr_(config.dead_reckoning, rng) {
   checkPose(initial);
   dr_.reset(pose_.x, pose_.y);
 }

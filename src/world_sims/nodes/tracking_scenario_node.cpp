@@ -60,13 +60,8 @@ geometry_msgs::Pose pose(double x, double y, double z, double yaw) {
   return p;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  vehicle_sims::dieWithParent();  // roslaunch killed (even -9): this node shuts down too
-  vehicle_sims::watchMaster();    // a restarted master: this node registers again
-  ros::init(argc, argv, "tracking_scenario");
-  ros::NodeHandle nh, pnh("~");
+/// The scenario's parameters, read and checked (~trials_file, ~trial, ~solution, ...).
+struct ScenarioParams {
   tracking_planner::TrackingMissionConfig cfg;
   tracking_planner::WorldDatum datum;
   std::vector<std::string> team{"uuv1", "uuv2", "uuv3"};
@@ -74,37 +69,42 @@ int main(int argc, char** argv) {
   double timeout_s = 60.0;
   bool lockstep = false;
   std::string hold_client = "tracking_scenario";
-  try {
-    std::string trials_file = tracking_planner::defaultConfigDir() + "/trials.yaml", solution = "uuv";
-    int trial = -1;
-    pnh.param("trials_file", trials_file, trials_file);
-    if (!pnh.getParam("trial", trial)) throw std::invalid_argument(pnh.resolveName("trial") + " is required");
-    pnh.param("solution", solution, solution);
-    pnh.param("team", team, team);
-    pnh.param("target", target_name, target_name);
-    pnh.param("service_timeout_s", timeout_s, timeout_s);
-    pnh.param("lockstep", lockstep, lockstep);
-    double max_duration_s = 0.0;
-    pnh.param("max_duration_s", max_duration_s, max_duration_s);
-    if (!std::isfinite(max_duration_s) || max_duration_s < 0.0)
-      throw std::invalid_argument(pnh.resolveName("max_duration_s") + " must be >= 0 (0 = the trial's)");
-    pnh.param("hold_client", hold_client, hold_client);
-    const tracking_planner::TrialSet set = tracking_planner::loadTrials(trials_file);
-    datum = set.datum;
-    cfg = set.byId(trial).forSolution(tracking_planner::solutionFromString(solution));
-    // the same cap as the mission's: the target's legs are those of the batch run
-    if (max_duration_s > 0.0) cfg.max_duration_s = std::min(cfg.max_duration_s, max_duration_s);
-    cfg.validate();
-    if (cfg.solution == tracking_planner::Solution::kUuv && team.size() != cfg.sensor_positions.size())
-      throw std::invalid_argument(pnh.resolveName("team") + " must name " +
-                                  std::to_string(cfg.sensor_positions.size()) + " vehicles");
-  } catch (const std::exception& e) {
-    ROS_ERROR_STREAM("tracking_scenario: " << e.what());
-    return 1;
-  }
-  // The world's frame in the ENU map (REP 105), from the world file's datum: the tracking
-  // world keeps the thesis's coordinates (x along the basin) in its own frame.
-  tf2_ros::StaticTransformBroadcaster static_tf;
+};
+
+/// Throws std::invalid_argument naming the parameter that is missing or wrong.
+ScenarioParams readParams(const ros::NodeHandle& pnh) {
+  ScenarioParams p;
+  std::string trials_file = tracking_planner::defaultConfigDir() + "/trials.yaml", solution = "uuv";
+  int trial = -1;
+  pnh.param("trials_file", trials_file, trials_file);
+  if (!pnh.getParam("trial", trial)) throw std::invalid_argument(pnh.resolveName("trial") + " is required");
+  pnh.param("solution", solution, solution);
+  pnh.param("team", p.team, p.team);
+  pnh.param("target", p.target_name, p.target_name);
+  pnh.param("service_timeout_s", p.timeout_s, p.timeout_s);
+  pnh.param("lockstep", p.lockstep, p.lockstep);
+  double max_duration_s = 0.0;
+  pnh.param("max_duration_s", max_duration_s, max_duration_s);
+  if (!std::isfinite(max_duration_s) || max_duration_s < 0.0)
+    throw std::invalid_argument(pnh.resolveName("max_duration_s") + " must be >= 0 (0 = the trial's)");
+  pnh.param("hold_client", p.hold_client, p.hold_client);
+  const tracking_planner::TrialSet set = tracking_planner::loadTrials(trials_file);
+  p.datum = set.datum;
+  p.cfg = set.byId(trial).forSolution(tracking_planner::solutionFromString(solution));
+  // the same cap as the mission's: the target's legs are those of the batch run
+  if (max_duration_s > 0.0) p.cfg.max_duration_s = std::min(p.cfg.max_duration_s, max_duration_s);
+  p.cfg.validate();
+  if (p.cfg.solution == tracking_planner::Solution::kUuv && p.team.size() != p.cfg.sensor_positions.size())
+    throw std::invalid_argument(pnh.resolveName("team") + " must name " +
+                                std::to_string(p.cfg.sensor_positions.size()) + " vehicles");
+  return p;
+}
+
+/// The world's frame in the ENU map (REP 105), from the world file's datum: the tracking world
+/// keeps the thesis's coordinates (x along the basin) in its own frame. Also on the parameter
+/// server, under tracking/datum/.
+void publishDatum(ros::NodeHandle& nh, tf2_ros::StaticTransformBroadcaster& static_tf,
+                  const tracking_planner::WorldDatum& datum) {
   if (datum.frame != "map") {
     geometry_msgs::TransformStamped t;
     t.header.stamp = ros::Time(0);
@@ -120,10 +120,93 @@ int main(int argc, char** argv) {
   nh.setParam("tracking/datum/altitude_m", datum.altitude_m);
   nh.setParam("tracking/datum/frame", datum.frame);
   nh.setParam("tracking/datum/x_bearing_deg", datum.x_bearing_deg);
+}
+
+/// UUVs to their start positions (the LBL solution has fixed beacons and no UUV simulators).
+bool resetTeam(ros::NodeHandle& nh, const ScenarioParams& p) {
+  if (p.cfg.solution != tracking_planner::Solution::kUuv) return true;
+  const ros::Duration wait(p.timeout_s);
+  for (std::size_t i = 0; i < p.team.size(); ++i) {
+    const std::string srv_name = nh.resolveName(p.team[i] + "/reset");
+    if (!ros::service::waitForService(srv_name, wait)) {
+      ROS_ERROR_STREAM("tracking_scenario: " << srv_name << " not available after " << p.timeout_s << " s");
+      return false;
+    }
+    ros::ServiceClient c = nh.serviceClient<mrobot_msgs::ResetVehicle>(srv_name);
+    mrobot_msgs::ResetVehicle srv;
+    const Eigen::Vector2d& at = p.cfg.sensor_positions[i];
+    srv.request.pose = pose(at.x(), at.y(), -p.cfg.acoustics.depth_m, 0.0);
+    if (!call(c, srv, "reset of " + p.team[i])) return false;
+  }
+  return true;
+}
+
+/// The target: its start pose and its legs (the batch world's list).
+bool setUpTarget(ros::NodeHandle& nh, const ScenarioParams& p) {
+  const ros::Duration wait(p.timeout_s);
+  const std::string reset_name = nh.resolveName(p.target_name + "/reset"),
+                    wp_name = nh.resolveName(p.target_name + "/set_waypoints");
+  if (!ros::service::waitForService(reset_name, wait) || !ros::service::waitForService(wp_name, wait)) {
+    ROS_ERROR_STREAM("tracking_scenario: the target's services " << reset_name << ", " << wp_name
+                                                                 << " are not available");
+    return false;
+  }
+  ros::ServiceClient reset = nh.serviceClient<mrobot_msgs::ResetVehicle>(reset_name);
+  ros::ServiceClient setwp = nh.serviceClient<mrobot_msgs::SetWaypoints>(wp_name);
+  const vehicle_sims::Pose start = tracking_planner::targetStartPose(p.cfg);
+  mrobot_msgs::ResetVehicle rs;
+  rs.request.pose = pose(start.x, start.y, start.z, start.yaw);
+  if (!call(reset, rs, "reset of the target")) return false;
+  mrobot_msgs::SetWaypoints sw;
+  sw.request.waypoints.vehicle = p.target_name;
+  sw.request.waypoints.header.frame_id = p.datum.frame;
+  unsigned k = 0;
+  for (const auto& wp : tracking_planner::targetWaypoints(p.cfg)) {
+    mrobot_msgs::Waypoint w;
+    w.vehicle = p.target_name;
+    w.index = k++;
+    w.position.x = wp.x;
+    w.position.y = wp.y;
+    w.position.z = wp.z;
+    w.acceptance_radius_m = wp.acceptance_radius_m;
+    w.speed_mps = wp.speed_mps;
+    sw.request.waypoints.waypoints.push_back(w);
+  }
+  return call(setwp, sw, "target trajectory");
+}
+
+/// The mission's start time: now, or under lockstep the last vehicle step at or before the
+/// held first tick (the sims' states and the resets are those of that step).
+ros::Time missionStart(bool lockstep) {
+  ros::Time::waitForValid();
+  ros::Time t = ros::Time::now();
+  if (lockstep) {
+    const std::uint64_t step_ns = static_cast<std::uint64_t>(std::llround(tracking_planner::kVehicleStepS * 1e9));
+    t.fromNSec(t.toNSec() / step_ns * step_ns);
+  }
+  return t;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  vehicle_sims::dieWithParent();  // roslaunch killed (even -9): this node shuts down too
+  vehicle_sims::watchMaster();    // a restarted master: this node registers again
+  ros::init(argc, argv, "tracking_scenario");
+  ros::NodeHandle nh, pnh("~");
+  ScenarioParams p;
+  try {
+    p = readParams(pnh);
+  } catch (const std::exception& e) {
+    ROS_ERROR_STREAM("tracking_scenario: " << e.what());
+    return 1;
+  }
+  tf2_ros::StaticTransformBroadcaster static_tf;
+  publishDatum(nh, static_tf, p.datum);
   ros::Publisher hold_pub = nh.advertise<mrobot_msgs::ClockHold>("sim_clock/hold", 10, true);
   auto hold = [&](const ros::Time& until) {
     mrobot_msgs::ClockHold h;
-    h.client = hold_client;
+    h.client = p.hold_client;
     h.until = until;
     hold_pub.publish(h);
   };
@@ -133,7 +216,7 @@ int main(int argc, char** argv) {
   std::mutex held_mutex;
   ros::AsyncSpinner spinner(1);
   ros::WallTimer heartbeat;
-  if (lockstep) {
+  if (p.lockstep) {
     hold(held_until);
     spinner.start();
     heartbeat = nh.createWallTimer(ros::WallDuration(1.0), [&](const ros::WallTimerEvent&) {
@@ -141,72 +224,21 @@ int main(int argc, char** argv) {
       hold(held_until);
     });
   }
-  const ros::Duration wait(timeout_s);
-  // UUVs to their start positions (the LBL solution has fixed beacons and no UUV simulators)
-  if (cfg.solution == tracking_planner::Solution::kUuv) {
-    for (std::size_t i = 0; i < team.size(); ++i) {
-      const std::string srv_name = nh.resolveName(team[i] + "/reset");
-      if (!ros::service::waitForService(srv_name, wait)) {
-        ROS_ERROR_STREAM("tracking_scenario: " << srv_name << " not available after " << timeout_s << " s");
-        return 1;
-      }
-      ros::ServiceClient c = nh.serviceClient<mrobot_msgs::ResetVehicle>(srv_name);
-      mrobot_msgs::ResetVehicle srv;
-      srv.request.pose = pose(cfg.sensor_positions[i].x(), cfg.sensor_positions[i].y(), -cfg.acoustics.depth_m, 0.0);
-      if (!call(c, srv, "reset of " + team[i])) return 1;
-    }
-  }
-  // the target: start pose and legs (the batch world's list)
-  const std::string reset_name = nh.resolveName(target_name + "/reset"),
-                    wp_name = nh.resolveName(target_name + "/set_waypoints");
-  if (!ros::service::waitForService(reset_name, wait) || !ros::service::waitForService(wp_name, wait)) {
-    ROS_ERROR_STREAM("tracking_scenario: the target's services " << reset_name << ", " << wp_name
-                                                                 << " are not available");
-    return 1;
-  }
-  ros::ServiceClient reset = nh.serviceClient<mrobot_msgs::ResetVehicle>(reset_name);
-  ros::ServiceClient setwp = nh.serviceClient<mrobot_msgs::SetWaypoints>(wp_name);
-  const vehicle_sims::Pose start = tracking_planner::targetStartPose(cfg);
-  mrobot_msgs::ResetVehicle rs;
-  rs.request.pose = pose(start.x, start.y, start.z, start.yaw);
-  if (!call(reset, rs, "reset of the target")) return 1;
-  mrobot_msgs::SetWaypoints sw;
-  sw.request.waypoints.vehicle = target_name;
-  sw.request.waypoints.header.frame_id = datum.frame;
-  unsigned k = 0;
-  for (const auto& wp : tracking_planner::targetWaypoints(cfg)) {
-    mrobot_msgs::Waypoint w;
-    w.vehicle = target_name;
-    w.index = k++;
-    w.position.x = wp.x;
-    w.position.y = wp.y;
-    w.position.z = wp.z;
-    w.acceptance_radius_m = wp.acceptance_radius_m;
-    w.speed_mps = wp.speed_mps;
-    sw.request.waypoints.waypoints.push_back(w);
-  }
-  if (!call(setwp, sw, "target trajectory")) return 1;
+  if (!resetTeam(nh, p) || !setUpTarget(nh, p)) return 1;
 
   ros::Publisher start_pub = nh.advertise<std_msgs::Time>("tracking/scenario_start", 1, true);
   std_msgs::Time m;
-  ros::Time::waitForValid();
-  m.data = ros::Time::now();
-  if (lockstep) {
-    // The clock is held at its first tick: the sims' states (and the resets) are those of the
-    // last vehicle step at or before it, which is where the mission's time 0 is.
-    const std::uint64_t step_ns = static_cast<std::uint64_t>(std::llround(tracking_planner::kVehicleStepS * 1e9));
-    m.data.fromNSec(m.data.toNSec() / step_ns * step_ns);
-  }
+  m.data = missionStart(p.lockstep);
   start_pub.publish(m);
-  if (lockstep) {
+  if (p.lockstep) {
     std::lock_guard<std::mutex> lock(held_mutex);
     held_until = ros::TIME_MAX;
     hold(held_until);
   }
-  ROS_INFO_STREAM("tracking_scenario: trial " << cfg.trial_id << " set up, mission starts at t = " << m.data.toSec()
-                                              << " s; target " << cfg.trajectory.name << " at " << cfg.target_speed_mps
-                                              << " m/s");
-  if (lockstep)
+  ROS_INFO_STREAM("tracking_scenario: trial " << p.cfg.trial_id << " set up, mission starts at t = " << m.data.toSec()
+                                              << " s; target " << p.cfg.trajectory.name << " at "
+                                              << p.cfg.target_speed_mps << " m/s");
+  if (p.lockstep)
     ros::waitForShutdown();
   else
     ros::spin();

@@ -15,10 +15,6 @@
 #include "vehicle_sims/target_renderer.h"
 #include <vehicle_sims/survey_range_channel.h>
 
-namespace tracking_planner {
-struct VehicleConfig;
-}
-
 namespace mrobot {
 
 /** Vehicle start poses and limits for the batch run (mirrors config/survey/<vehicle>.yaml). */

@@ -6,7 +6,7 @@
 
 namespace mrobot {
 
-MissionDiagnostics::MissionDiagnostics(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& mission,
+MissionDiagnostics::MissionDiagnostics(ros::NodeHandle nh, const ros::NodeHandle& pnh, const std::string& mission,
                                        const std::vector<std::string>& vehicles, const std::string& link_topic,
                                        std::function<bool()> mission_ended)
     : updater_(nh, pnh), mission_ended_(std::move(mission_ended)) {

@@ -6,7 +6,8 @@
 
 namespace mrobot {
 
-std::unique_ptr<MissionRos> makeMission(const std::string& mission, ros::NodeHandle nh, ros::NodeHandle pnh) {
+std::unique_ptr<MissionRos> makeMission(const std::string& mission, const ros::NodeHandle& nh,
+                                        const ros::NodeHandle& pnh) {
   if (mission == "survey") return std::make_unique<SurveyMissionRos>(nh, pnh);
   // --- search/tracking missions ---
   if (mission == "search") return std::make_unique<SearchMissionRos>(nh, pnh);

@@ -32,7 +32,7 @@ std::int8_t percent(double v) { return static_cast<std::int8_t>(std::lround(std:
 
 }  // namespace
 
-SearchMissionRos::SearchMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+SearchMissionRos::SearchMissionRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
   status_pub_ = pnh_.advertise<mrobot_msgs::MissionStatus>("status", 10, true);
   initRunState(pnh_);
   try {

@@ -76,7 +76,7 @@ inline std::set<std::string> myServices() {
 
 /** Registers this node's topics and the given services with the (new) master; returns counts. */
 inline void registerAgain(const std::set<std::string>& services, int* pubs, int* subs, int* srvs) {
-  const std::string me = ros::this_node::getName();
+  const std::string& me = ros::this_node::getName();
   const std::string api = ros::XMLRPCManager::instance()->getServerURI();
   *pubs = *subs = *srvs = 0;
   XmlRpc::XmlRpcValue self_args;

@@ -38,7 +38,7 @@ std::string join(const std::string& prefix, const std::string& key) {
 /** Mutable-copy wrapper: XmlRpcValue's accessors are non-const. */
 class Node {
  public:
-  Node(XmlRpcValue v, std::string path) : v_(std::move(v)), path_(std::move(path)) {
+  Node(const XmlRpcValue& v, std::string path) : v_(v), path_(std::move(path)) {  // XmlRpcValue has no move
     if (v_.getType() != XmlRpcValue::TypeStruct)
       throw std::invalid_argument((path_.empty() ? std::string("parameters") : path_) +
                                   ": expected a dictionary, got " + typeName(v_));

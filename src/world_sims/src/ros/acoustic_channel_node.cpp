@@ -39,6 +39,7 @@ void param(const ros::NodeHandle& pnh, const std::string& name, T& value) {
 }  // namespace
 
 // A flat table of parameter reads and their range checks, one line per field: long, not complex.
+// NOLINTNEXTLINE(readability-function-size)
 ChannelNodeConfig loadChannelNodeConfig(const ros::NodeHandle& pnh) {
   ChannelNodeConfig c;
   // ~trial (with ~trials_file, ~solution): start from that trial's acoustic environment,

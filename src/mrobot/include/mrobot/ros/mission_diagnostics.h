@@ -27,7 +27,7 @@ class MissionDiagnostics {
  public:
   /** `vehicles`: names whose `<v>/odom` is watched; `link_topic`: "" when the mission has none.
    *  @throws std::invalid_argument naming a bad ~diagnostics/ parameter. */
-  MissionDiagnostics(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& mission,
+  MissionDiagnostics(ros::NodeHandle nh, const ros::NodeHandle& pnh, const std::string& mission,
                      const std::vector<std::string>& vehicles, const std::string& link_topic,
                      std::function<bool()> mission_ended);
 

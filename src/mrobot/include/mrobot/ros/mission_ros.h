@@ -74,6 +74,7 @@ class MissionRos {
  * are registered in mission_factory.cpp.
  * @return nullptr if the name is unknown (the caller reports it and exits 1).
  */
-std::unique_ptr<MissionRos> makeMission(const std::string& mission, ros::NodeHandle nh, ros::NodeHandle pnh);
+std::unique_ptr<MissionRos> makeMission(const std::string& mission, const ros::NodeHandle& nh,
+                                        const ros::NodeHandle& pnh);
 
 }  // namespace mrobot

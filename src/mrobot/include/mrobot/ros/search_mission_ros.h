@@ -34,7 +34,7 @@ namespace mrobot {
 class SearchMissionRos : public MissionRos {
  public:
   /** Never throws on bad parameters: logs ROS_ERROR, publishes state FAULT and stays idle. */
-  SearchMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+  SearchMissionRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
   std::string name() const override { return "search"; }
   std::vector<std::string> vehicles() const override { return {params_.vehicle}; }
 

@@ -8,7 +8,7 @@ namespace vehicle_sims {
 
 class RosParamSource : public ParamSource {
  public:
-  explicit RosParamSource(ros::NodeHandle nh) : nh_(nh) {}
+  explicit RosParamSource(const ros::NodeHandle& nh) : nh_(nh) {}
   bool get(const std::string& key, double* v) const override;
   bool get(const std::string& key, int* v) const override;
   bool get(const std::string& key, bool* v) const override;
