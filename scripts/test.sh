@@ -63,6 +63,10 @@ echo "test: C++ formatting (clang-format, .clang-format; scripts/check_format.sh
 bash scripts/check_format.sh > build/last_check_format.log 2>&1 \
   || echo "test: check_format FAILED, see build/last_check_format.log (fix: scripts/check_format.sh --fix)"
 echo "format/clang_format.xml" >> "$results/expected.txt"
+echo "test: clang-tidy, the house checks of .clang-tidy (scripts/check_tidy.sh)"
+bash scripts/check_tidy.sh > build/last_check_tidy_summary.log 2>&1 \
+  || echo "test: check_tidy FAILED, see build/last_check_tidy_summary.log"
+echo "tidy/clang_tidy.xml" >> "$results/expected.txt"
 echo "test: catkin_lint -W2 with the rosdep check of system dependencies (scripts/lint.sh)"
 bash scripts/lint.sh --junit "$results/lint/catkin_lint.xml" > build/last_lint.log 2>&1 \
   || echo "test: catkin_lint FAILED, see build/last_lint.log"

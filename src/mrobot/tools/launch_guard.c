@@ -18,7 +18,7 @@
  * Usage: mrobot_launch_guard [--grace SECONDS] [--] COMMAND [ARGS...]   (default grace 10 s)
  * Linux only.
  */
-#define _GNU_SOURCE
+#define _GNU_SOURCE  // NOLINT(bugprone-reserved-identifier): glibc's feature-test macro
 #include <dirent.h>
 #include <errno.h>
 #include <signal.h>

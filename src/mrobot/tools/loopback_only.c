@@ -8,7 +8,7 @@
  * when ROS_IP is 127.0.0.1, the default), a bind() to the wildcard address becomes a bind()
  * to 127.0.0.1 (or ::1); every other bind() is passed through unchanged.
  */
-#define _GNU_SOURCE
+#define _GNU_SOURCE  // NOLINT(bugprone-reserved-identifier): glibc's feature-test macro (RTLD_NEXT)
 #include <dlfcn.h>
 #include <netinet/in.h>
 #include <stdlib.h>

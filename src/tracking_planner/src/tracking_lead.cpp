@@ -19,9 +19,10 @@ const LeadOptions& validated(const LeadOptions& o) {
   return o;
 }
 
-std::shared_ptr<const DetectionModel> orDefault(const std::shared_ptr<const DetectionModel>& d,
+std::shared_ptr<const DetectionModel> orDefault(std::shared_ptr<const DetectionModel> d,
                                                 const TrackingMissionConfig& c) {
-  return d ? d : makeInformationOptimalDetectionModel(c.detection_dof, c.detection_prior);
+  if (d) return d;
+  return makeInformationOptimalDetectionModel(c.detection_dof, c.detection_prior);
 }
 
 constexpr double kEps = 1e-9;
@@ -74,7 +75,7 @@ TrackingLead::TrackingLead(const TrackingMissionConfig& config, std::uint64_t se
     : config_(validated(config)),
       options_(validated(options)),
       planner_(planner ? std::move(planner) : std::make_shared<StationaryPlanner>()),
-      sensor_model_(config_.acoustics, config_.channel, orDefault(detection, config_)),
+      sensor_model_(config_.acoustics, config_.channel, orDefault(std::move(detection), config_)),
       tracker_(config_.tracker, deriveSeed(seed, SeedStream::kTracker)),
       planner_rng_(deriveSeed(seed, SeedStream::kPlannerRng)) {
   mobile_ = config_.solution == Solution::kUuv && config_.uuv_speed_mps > 0.0;

@@ -462,7 +462,7 @@ fs::path writeOutputs(const Options& o, const std::vector<const TrialSpec*>& tri
                            std::to_string(runs[r].seed) + ".csv"),
                       results[r].samples_csv);
   }
-  const fs::path summary = fs::path(o.out) / ("summary" + suffix + ".csv");
+  fs::path summary = fs::path(o.out) / ("summary" + suffix + ".csv");
   const Cells cells = writeSummary(summary, runs, results);
   if (o.shard_n == 1) writeStatsAndVerdicts(fs::path(o.out), trials, o, cells);
   return summary;

@@ -31,9 +31,11 @@ vs::World makeWorld(int n) {
       auto& v = w.add(c);
       std::vector<vs::Waypoint> wps;
       wps.reserve(200);
-      for (int k = 0; k < 200; ++k)
-        wps.push_back(vs::Waypoint{100.0 * i + (k % 2 ? 320.0 : 0.0), 40.0 * static_cast<double>(k / 2), -10.0, 5.0,
-                                   0.0, static_cast<std::uint32_t>(k), false});
+      for (int k = 0; k < 200; ++k) {
+        const int lane = k / 2;  // a lawnmower: two waypoints per 40 m lane
+        wps.push_back(vs::Waypoint{100.0 * i + (k % 2 ? 320.0 : 0.0), 40.0 * lane, -10.0, 5.0, 0.0,
+                                   static_cast<std::uint32_t>(k), false});
+      }
       v.setWaypoints(wps);
     } else if (kind == 1) {
       c.type = vs::VehicleType::Usv;
