@@ -9,7 +9,7 @@ endif()
 
 find_package(catkin REQUIRED COMPONENTS
   cv_bridge diagnostic_updater geometry_msgs image_transport mrobot_msgs nav_msgs pluginlib roscpp rosgraph_msgs
-  sensor_msgs std_msgs tf2 tf2_geometry_msgs tf2_ros xmlrpcpp)
+  sensor_msgs std_msgs tf2 tf2_geometry_msgs tf2_msgs tf2_ros xmlrpcpp)
 find_package(Eigen3 REQUIRED)
 # include/vehicle_sims/cli.h, the command-line helper of every mrobot tool (header-only)
 find_package(Boost REQUIRED COMPONENTS program_options)
@@ -20,7 +20,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   CATKIN_DEPENDS cv_bridge diagnostic_updater geometry_msgs image_transport mrobot_msgs nav_msgs roscpp rosgraph_msgs sensor_msgs
-    std_msgs tf2 tf2_geometry_msgs tf2_ros xmlrpcpp
+    std_msgs tf2 tf2_geometry_msgs tf2_msgs tf2_ros xmlrpcpp
   DEPENDS EIGEN3 OpenCV
 )
 

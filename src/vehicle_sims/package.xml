@@ -17,6 +17,7 @@
   <depend>diagnostic_updater</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
+  <depend>tf2_msgs</depend>
   <depend>mrobot_msgs</depend>
   <depend>xmlrpcpp</depend>
   <depend>eigen</depend>

@@ -13,7 +13,8 @@
 // from yet holds the clock at its first tick. Clients repeat their hold (about once a wall
 // second) while the clock waits on them; one silent for ~lockstep_timeout_s of wall time
 // (0 = forever) is left out of the barrier with an error until it speaks again, so a dead
-// client cannot freeze the simulation. With clients, the rate is a ceiling.
+// client cannot freeze the simulation. With clients, the rate is a ceiling. /clock is latched, and
+// a time held for more than 50 ms of wall time is repeated every 50 ms.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -164,7 +165,8 @@ int main(int argc, char** argv) {
     }
     clients[c] = Client();
   }
-  ros::Publisher pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  // Latched: a node that starts while the clock is held gets the held time on connecting.
+  ros::Publisher pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10, true);
   if (!recorder.empty()) {
     std::vector<std::string> topics;
     std::istringstream is(hold_topics);
@@ -201,6 +203,7 @@ int main(int argc, char** argv) {
   std::int64_t published_ns = -1;
   bool held = false;
   ros::WallTime last_repeat;
+  constexpr double kHoldRepeatS = 0.05;  // [s] wall time between repeats of a held time
   rosgraph_msgs::Clock clk;
 
   // Diagnostics (/diagnostics, once a wall second): the achieved rate of sim time against the
@@ -268,9 +271,12 @@ int main(int argc, char** argv) {
     // The first tick is always published (nodes need a valid time to start and to speak).
     const std::int64_t target_ns = published_ns < 0 ? next_tick_ns : std::min(next_tick_ns, limit_ns);
     if (target_ns <= published_ns) {  // held by a client
-      if (!held || (wall_now - last_repeat).toSec() >= 0.05) {
-        // Repeat the held time now and then: a node that subscribed during the hold gets a
-        // valid time (the barrier is how the clients get started, so they must hear it).
+      if (!held) {
+        last_repeat = wall_now;
+      } else if ((wall_now - last_repeat).toSec() >= kHoldRepeatS) {
+        // Repeat the held time while a hold lasts: the simulators repeat their state for a
+        // client still waiting for it. Not at once: most holds end within a millisecond, and
+        // every repeat is a message to every node.
         pub.publish(clk);
         last_repeat = wall_now;
       }

@@ -89,8 +89,11 @@ VehicleSimRos::VehicleSimRos(ros::NodeHandle nh, const NodeConfig& config)
 
   // REP 105: "odom" is the vehicle's own navigation solution (what a real vehicle gives);
   // the simulated truth goes on "ground_truth/odom", for the world's sensors and evaluation.
-  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 20);
-  truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth/odom", 20);
+  // Latched: a node that starts while the lockstep barrier holds the clock gets the state at
+  // once (the state is published once per stamp, see onClock).
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 20, true);
+  truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth/odom", 20, true);
+  tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", 100, true);  // as tf2_ros's broadcaster, latched
   path_pub_ = nh_.advertise<nav_msgs::Path>("ground_truth/path", 1, true);  // the true track, for rviz
   reached_pub_ = nh_.advertise<mrobot_msgs::Waypoint>("waypoint_reached", 50);
   // Under lockstep a command topic could be read after the clock has moved on: commands come
@@ -100,7 +103,7 @@ VehicleSimRos::VehicleSimRos(ros::NodeHandle nh, const NodeConfig& config)
     wps_sub_ = nh_.subscribe("waypoints", 10, &VehicleSimRos::waypointsCb, this);
     range_sub_ = nh_.subscribe("range_fix", 50, &VehicleSimRos::rangeFixCb, this);
   } else {
-    step_report_pub_ = nh_.advertise<mrobot_msgs::StepReport>("step_report", 20);
+    step_report_pub_ = nh_.advertise<mrobot_msgs::StepReport>("step_report", 20, true);
     instance_ = ros::WallTime::now().toNSec();
   }
   set_wps_srv_ = nh_.advertiseService("set_waypoints", &VehicleSimRos::setWaypointsSrv, this);
@@ -128,10 +131,12 @@ VehicleSimRos::VehicleSimRos(ros::NodeHandle nh, const NodeConfig& config)
 void VehicleSimRos::onTimer(const ros::TimerEvent&) { stepTo(ros::Time::now()); }
 
 void VehicleSimRos::onClock(const rosgraph_msgs::Clock::ConstPtr& m) {
-  // A repeated time is a clock held by its lockstep barrier: republish the state so that a
-  // node that subscribed during the hold (and waits for it) gets it.
+  // A repeated time is a clock held by its lockstep barrier for a while (sim_clock_node repeats
+  // it): repeat the odometry and the step report, for a client that is still waiting for them.
+  // The tf of that stamp has gone out already (tf2 takes one transform per stamp), and the
+  // repeat does not move the publishing schedule (a mission's events meet that schedule).
   if (started_ && m->clock == last_clock_) {
-    publishState(stepped_to_);
+    publishOdometry(stepped_to_);
     publishStepReport();
   }
   last_clock_ = m->clock;
@@ -158,9 +163,10 @@ void VehicleSimRos::stepTo(const ros::Time& now) {
     started_ = true;
     const std::uint64_t step_ns = static_cast<std::uint64_t>(step.toNSec());
     stepped_to_.fromNSec(step_ns > 0 ? now.toNSec() / step_ns * step_ns : now.toNSec());
-    last_publish_ = ros::Time(0);
     last_path_ = ros::Time(0);
     last_path_pub_ = ros::Time(0);
+    tf_sent_ = false;  // a clock started again: its stamps start again too
+    anchorPublishing(stepped_to_);
     publishState(stepped_to_);
     samplePath(stepped_to_);
     publishPath(stepped_to_);
@@ -187,7 +193,15 @@ void VehicleSimRos::stepTo(const ros::Time& now) {
     ROS_WARN_STREAM_THROTTLE(5.0, "vehicle_sim_node " << vehicle_->name() << ": fell behind, skipping to now");
     stepped_to_ = now;
   }
-  if (n > 0 && (stepped_to_ - last_publish_).toSec() >= cfg_.publish_period_s - 1e-9) publishState(stepped_to_);
+  // The states go out on the grid anchored at the start (or the last reset), whatever the
+  // ticks: a mission whose events are on that grid finds each state at its time.
+  if (n > 0 && stepped_to_ >= next_publish_ - ros::Duration(1e-6)) {
+    publishState(stepped_to_);
+    if (cfg_.publish_period_s <= 0.0)
+      next_publish_ = stepped_to_;
+    else
+      while (next_publish_ <= stepped_to_ + ros::Duration(1e-6)) next_publish_ += ros::Duration(cfg_.publish_period_s);
+  }
   if (n > 0) publishStepReport();  // after the reached events and the state it counts
 }
 
@@ -235,9 +249,20 @@ VehicleSimRos::~VehicleSimRos() {
 }
 
 void VehicleSimRos::publishState(const ros::Time& stamp) {
-  last_publish_ = stamp;
-  const Pose truth = vehicle_->truePose();
-  storeResumePose(stamp, truth);
+  storeResumePose(stamp, vehicle_->truePose());
+  if (!tf_sent_ || stamp > last_tf_stamp_) {  // once per stamp: tf2 drops a second transform of a stamp
+    tf_sent_ = true;
+    last_tf_stamp_ = stamp;
+    publishTf(stamp);
+  }
+  publishOdometry(stamp);
+}
+
+void VehicleSimRos::anchorPublishing(const ros::Time& stamp) {
+  next_publish_ = stamp + ros::Duration(cfg_.publish_period_s);
+}
+
+void VehicleSimRos::publishTf(const ros::Time& stamp) {
   // The navigation solution split the REP 105 way: <v>/odom -> <v>/base_link is the
   // continuous dead-reckoned pose, map -> <v>/odom the accumulated position fixes; their
   // composition is the vehicle's estimate in map.
@@ -245,11 +270,17 @@ void VehicleSimRos::publishState(const ros::Time& stamp) {
   Pose in_odom = est;
   in_odom.x -= fix_offset_.x();
   in_odom.y -= fix_offset_.y();
-  std::vector<geometry_msgs::TransformStamped> tfs;
-  tfs.push_back(transform(stamp, cfg_.frame_id, odom_frame_, fix_offset_.x(), fix_offset_.y(), 0.0, 0.0));
-  tfs.push_back(transform(stamp, odom_frame_, child_frame_, in_odom.x, in_odom.y, in_odom.z, in_odom.yaw));
-  tf_.sendTransform(tfs);
+  tf2_msgs::TFMessage tfs;
+  tfs.transforms.push_back(transform(stamp, cfg_.frame_id, odom_frame_, fix_offset_.x(), fix_offset_.y(), 0.0, 0.0));
+  tfs.transforms.push_back(transform(stamp, odom_frame_, child_frame_, in_odom.x, in_odom.y, in_odom.z, in_odom.yaw));
+  tf_pub_.publish(tfs);
+}
 
+void VehicleSimRos::publishOdometry(const ros::Time& stamp) {
+  const Pose est = vehicle_->estimatedPose();
+  Pose in_odom = est;
+  in_odom.x -= fix_offset_.x();
+  in_odom.y -= fix_offset_.y();
   nav_msgs::Odometry odom = toOdom(in_odom, vehicle_->estimatedTwist(), stamp, odom_frame_, child_frame_);
   if (const auto* uuv = dynamic_cast<const Uuv*>(vehicle_.get())) {
     const Eigen::Matrix2d& P = uuv->estimateCovariance();
@@ -259,7 +290,7 @@ void VehicleSimRos::publishState(const ros::Time& stamp) {
     odom.pose.covariance[7] = P(1, 1);
   }
   odom_pub_.publish(odom);
-  truth_pub_.publish(toOdom(truth, vehicle_->trueTwist(), stamp, cfg_.frame_id, child_frame_));
+  truth_pub_.publish(toOdom(vehicle_->truePose(), vehicle_->trueTwist(), stamp, cfg_.frame_id, child_frame_));
 }
 
 void VehicleSimRos::samplePath(const ros::Time& stamp) {
@@ -362,6 +393,7 @@ bool VehicleSimRos::resetSrv(mrobot_msgs::ResetVehicle::Request& req, mrobot_msg
     res.accepted = true;
     res.message = "reset";
     if (started_) {
+      anchorPublishing(stepped_to_);
       publishState(stepped_to_);
       samplePath(stepped_to_);
       publishPath(stepped_to_);

@@ -22,7 +22,7 @@
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <std_msgs/Float64.h>
-#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_msgs/TFMessage.h>
 #include <Eigen/Core>
 
 #include "ros/param_loader.h"
@@ -44,7 +44,13 @@ class VehicleSimRos {
   void onTimer(const ros::TimerEvent& ev);
   void onClock(const rosgraph_msgs::Clock::ConstPtr& m);
   void stepTo(const ros::Time& now);
+  /** The state at `stamp` on the publishing schedule: tf (once per stamp), odometry, truth. */
   void publishState(const ros::Time& stamp);
+  void publishTf(const ros::Time& stamp);
+  /** The publishing grid: every publish_period_s from `stamp` (the start or a reset). */
+  void anchorPublishing(const ros::Time& stamp);
+  /** odom and ground_truth/odom (also repeated while the clock is held). */
+  void publishOdometry(const ros::Time& stamp);
   void publishReached(const ros::Time& stamp);
   void samplePath(const ros::Time& stamp);
   void publishPath(const ros::Time& stamp);
@@ -81,12 +87,16 @@ class VehicleSimRos {
   ros::Timer timer_;
   ros::Time last_clock_;
   ros::Subscriber clock_sub_;  ///< sim time: steps on every /clock tick (no timer phase)
-  tf2_ros::TransformBroadcaster tf_;
+  /// /tf, latched: a node that starts while the clock is held gets this vehicle's transforms of
+  /// that time (sent once per stamp: tf2 drops a repeated stamp)
+  ros::Publisher tf_pub_;
 
   bool started_ = false;
   ros::WallTime last_resume_store_;
   ros::Time stepped_to_;  ///< sim time the model has been advanced to
-  ros::Time last_publish_;
+  ros::Time next_publish_;   ///< the next state due on the publishing grid
+  ros::Time last_tf_stamp_;  ///< the stamp of the last tf sent
+  bool tf_sent_ = false;
   ros::Time last_path_pub_;
   ros::Time last_path_;
   nav_msgs::Path path_;
