@@ -35,7 +35,11 @@
   <param name="/use_sim_time" value="true"/>
   <node if="$(arg clock)" pkg="vehicle_sims" type="sim_clock_node" name="sim_clock">
     <param name="rate" value="$(arg rate)"/>
-    <param name="step_s" value="0.1"/>
+    <!-- under lockstep every time that matters (an event of the mission, a ping, a delivery) is
+         a hold the clock stops at, and the simulators step on their own 0.2 s grid: ticks of
+         the mission's 1 s event period give the same result with a tenth of the wake-ups -->
+    <param name="step_s" value="$(eval 1.0 if lockstep else 0.1)"/>
+    <param name="first_tick_s" value="0.1"/>  <!-- the scenario starts at the vehicle step before it: t = 0 -->
     <!-- sim time starts once the recorder records every topic: the bag holds the whole mission -->
     <param if="$(arg record)" name="hold_for_recorder" value="recorder"/>
     <param if="$(arg record)" name="hold_for_topics" value="$(arg record_topics)"/>

@@ -1,5 +1,7 @@
 // Publishes /clock: sim time advances by ~step_s per tick, ticks are paced on wall time so
 // that sim time runs at ~rate x real time. ~max_duration_s > 0 stops after that much sim time.
+// The ticks are ~start_s + k ~step_s (k >= 1), except the first, at ~start_s + ~first_tick_s
+// (default ~step_s; smaller: the nodes start at that time whatever the step).
 //
 // ~hold_for_recorder (node name) and ~hold_for_topics (space-separated topic names): sim time
 // does not start until that node (the mission's rosbag recorder) subscribes to every listed
@@ -120,7 +122,7 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "sim_clock");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
-  double step_s = 0.01, rate = 1.0, max_duration_s = 0.0, start_s = 0.0, lockstep_timeout_s = 30.0;
+  double step_s = 0.01, rate = 1.0, max_duration_s = 0.0, start_s = 0.0, lockstep_timeout_s = 30.0, first_tick_s = 0.0;
   std::vector<std::string> lockstep_clients;
   std::string recorder, hold_topics;
   double hold_timeout_s = 30.0;
@@ -131,6 +133,7 @@ int main(int argc, char** argv) {
   pnh.param("rate", rate, rate);
   pnh.param("max_duration_s", max_duration_s, max_duration_s);
   pnh.param("start_s", start_s, start_s);
+  pnh.param("first_tick_s", first_tick_s, step_s);
   pnh.param("lockstep_clients", lockstep_clients, lockstep_clients);
   pnh.param("lockstep_timeout_s", lockstep_timeout_s, lockstep_timeout_s);
   if (!std::isfinite(step_s) || step_s <= 0.0) {
@@ -143,6 +146,11 @@ int main(int argc, char** argv) {
   }
   if (!std::isfinite(max_duration_s) || max_duration_s < 0.0) {
     ROS_ERROR_STREAM("sim_clock_node: ~max_duration_s must be >= 0 (got " << max_duration_s << ")");
+    return 1;
+  }
+  if (!std::isfinite(first_tick_s) || first_tick_s <= 0.0 || first_tick_s > step_s) {
+    ROS_ERROR_STREAM("sim_clock_node: ~first_tick_s must be in (0, ~step_s = " << step_s << "] (got " << first_tick_s
+                                                                               << ")");
     return 1;
   }
   if (!std::isfinite(start_s) || start_s < 0.0) {
@@ -196,6 +204,7 @@ int main(int argc, char** argv) {
 
   const std::int64_t step_ns = std::llround(step_s * 1e9);
   const std::int64_t start_ns = std::llround(start_s * 1e9);
+  const std::int64_t first_tick_ns = start_ns + std::llround(first_tick_s * 1e9);
   const std::int64_t max_ns = std::llround(max_duration_s * 1e9);
   const double wall_period = step_s / rate;
   ros::WallTime anchor_wall = ros::WallTime::now();
@@ -247,12 +256,13 @@ int main(int argc, char** argv) {
       diag_next += ros::WallDuration(1.0);
       diag.force_update();
     }
-    const std::int64_t next_tick_ns = start_ns + static_cast<std::int64_t>(ticks + 1) * step_ns;  // never t = 0
+    const std::int64_t next_tick_ns =
+        published_ns < 0 ? first_tick_ns : start_ns + static_cast<std::int64_t>(ticks + 1) * step_ns;  // never t = 0
     std::int64_t limit_ns = std::numeric_limits<std::int64_t>::max();
     const ros::WallTime wall_now = ros::WallTime::now();
     for (auto& [name, c] : clients) {
       if (c.dropped) continue;
-      const std::int64_t u = c.until_ns < 0 ? start_ns + step_ns : c.until_ns;  // unheard: hold at the first tick
+      const std::int64_t u = c.until_ns < 0 ? first_tick_ns : c.until_ns;  // unheard: hold at the first tick
       if (published_ns >= 0 && u <= published_ns) {
         // Clients repeat their hold while the clock waits on them; silence means a dead client.
         if (!c.waiting) {
@@ -292,7 +302,7 @@ int main(int argc, char** argv) {
     clk.clock.fromNSec(static_cast<std::uint64_t>(target_ns));
     pub.publish(clk);
     published_ns = target_ns;
-    if (target_ns == next_tick_ns) ++ticks;
+    if (target_ns == start_ns + static_cast<std::int64_t>(ticks + 1) * step_ns) ++ticks;  // a tick of the grid
     if (max_duration_s > 0.0 && published_ns - start_ns >= max_ns) {
       ROS_INFO_STREAM("sim_clock_node: reached max_duration_s = " << max_duration_s);
       break;
