@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace vehicle_sims {
@@ -16,15 +17,15 @@ cv::Point toFixed(const Eigen::Vector2d& uv) {
 
 cv::Mat renderNadirImage(const CameraModel& camera, const Pose3& cam, const TargetModel& target, std::mt19937_64& rng,
                          const RenderConfig& cfg) {
-  cv::Mat img(camera.height_px, camera.width_px, CV_8UC3, cfg.water_bgr);
+  cv::Mat img;
   if (cfg.noise_sigma > 0.0) {
     cv::RNG cvrng(rng());
-    cv::Mat noise(img.size(), CV_16SC3);
+    cv::Mat noise(camera.height_px, camera.width_px, CV_16SC3);
     cvrng.fill(noise, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(cfg.noise_sigma));
-    cv::Mat img16;
-    img.convertTo(img16, CV_16SC3);
-    img16 += noise;
-    img16.convertTo(img, CV_8UC3);  // saturates
+    // water + noise, saturated to 8 bits, in one pass (the 16-bit sum never overflows)
+    cv::add(noise, cfg.water_bgr, img, cv::noArray(), CV_8UC3);
+  } else {
+    img = cv::Mat(camera.height_px, camera.width_px, CV_8UC3, cfg.water_bgr);
   }
   auto parts = target.effectiveParts();
   // Painter's order: the lowest tops first, so higher decks cover them.

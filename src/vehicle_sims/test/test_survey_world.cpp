@@ -88,6 +88,32 @@ TEST(CameraModel, ProjectUnprojectRoundTrip) {
   EXPECT_FALSE(cam.project(p0, Vec3(0, 0, 6), &uv));
 }
 
+// The water is rendered in one pass: the same pixels as water -> 16 bits, + noise, -> 8 bits
+// saturated (the image the survey results were produced with).
+TEST(Renderer, WaterNoiseAsThreePasses) {
+  const CameraModel cam = CameraModel::fromFov(320, 240, 1.6);
+  TargetModel far_away;
+  far_away.pose.position = Vec2(1e4, 1e4);  // out of view: only water
+  Pose3 uav;
+  uav.position = Vec3(0.0, 0.0, 3.0);
+  for (const double sigma : {6.0, 60.0}) {  // 60: many pixels saturate at 0 or 255
+    RenderConfig cfg;
+    cfg.noise_sigma = sigma;
+    for (std::uint64_t seed : {1u, 7u, 12345u}) {
+      std::mt19937_64 a(seed), b(seed);
+      const cv::Mat img = renderNadirImage(cam, uav, far_away, a, cfg);
+      cv::RNG cvrng(b());
+      cv::Mat noise(cam.height_px, cam.width_px, CV_16SC3), water16;
+      cvrng.fill(noise, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(cfg.noise_sigma));
+      cv::Mat(cam.height_px, cam.width_px, CV_8UC3, cfg.water_bgr).convertTo(water16, CV_16SC3);
+      water16 += noise;
+      cv::Mat expected;
+      water16.convertTo(expected, CV_8UC3);
+      EXPECT_EQ(cv::norm(img, expected, cv::NORM_INF), 0.0) << "sigma " << sigma << ", seed " << seed;
+    }
+  }
+}
+
 TEST(Renderer, SameSeedSameImage) {
   const CameraModel cam = CameraModel::fromFov(320, 240, 1.6);
   TargetModel barge;
