@@ -29,6 +29,7 @@
   <arg name="start_delay_s" default="0.0"/>
   <arg name="lockstep" default="true" doc="the sim clock waits for the mission (result independent of the rate)"/>
   <arg name="vehicle_step_s" default="0.05" doc="[s] the simulators' step_s (config/survey/*_{uav,usv,uuv}.yaml)"/>
+  <arg name="clock_step_s" default="0.1" doc="[s] sim clock tick under lockstep (mrobot's update_period_s, config/survey/mission.yaml)"/>
   <arg name="overlay" default="" doc="optional YAML laid over the mission config (mrobot's parameters)"/>
   <arg name="respawn_sims" default="false"/>  <!-- tests: a killed simulator comes back -->
   <arg name="cfg" default="$(dirname)/../config/survey"/>
@@ -43,8 +44,12 @@
 
   <node if="$(arg clock)" pkg="vehicle_sims" type="sim_clock_node" name="sim_clock">
     <param name="rate" value="$(arg rate)"/>
-    <!-- under lockstep the ticks only need to meet the simulators' steps (0.05 s): fewer wake-ups -->
-    <param name="step_s" value="$(eval arg('vehicle_step_s') if arg('lockstep') else 0.02)"/>
+    <!-- under lockstep every time that matters (an event of the mission, a camera frame, a range
+         delivery) is a hold the clock stops at, and each simulator publishes every state of its
+         own step grid: ticks of the mission's event period, fewer wake-ups for every node; the
+         first tick at the simulators' first step, where the mission has always started -->
+    <param name="step_s" value="$(eval max(arg('vehicle_step_s'), arg('clock_step_s')) if arg('lockstep') else 0.02)"/>
+    <param if="$(arg lockstep)" name="first_tick_s" value="$(arg vehicle_step_s)"/>
     <!-- sim time starts once the recorder records every topic: the bag holds the whole mission -->
     <param if="$(arg record)" name="hold_for_recorder" value="survey_bag"/>
     <param if="$(arg record)" name="hold_for_topics" value="$(arg record_topics)"/>

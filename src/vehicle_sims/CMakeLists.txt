@@ -143,6 +143,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/usv_heading.test)
   add_rostest(test/sim_restart.test)
   add_rostest(test/sim_clock_lag.test)
+  add_rostest(test/sim_held_clock.test)
 
   # the compressed transport: JPEG and PNG round trips through image_transport
   add_rostest_gtest(test_compressed_transport test/compressed_transport.test test/test_compressed_transport.cpp)

@@ -65,7 +65,7 @@ TrackingMissionRos::TrackingMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh) 
   pnh_.param("channel_client", channel_client_, channel_client_);
   if (lockstep_) {
     hold_.advertise(nh_, hold_client_);
-    hold_sub_ = nh_.subscribe("sim_clock/hold", 100, &TrackingMissionRos::onHold, this);
+    hold_sub_ = nh_.subscribe("sim_clock/hold", 100, &TrackingMissionRos::onHold, this, lockstepHints());
   }
   try {
     configure();
@@ -105,7 +105,8 @@ void TrackingMissionRos::connectTeam() {
     m.name = names[i];
     if (config_.solution == tracking_planner::Solution::kUuv) {
       m.sub = nh_.subscribe<nav_msgs::Odometry>(
-          m.name + "/odom", 10, [this, i](const nav_msgs::Odometry::ConstPtr& o) { onMemberOdom(i, o); });
+          m.name + "/odom", 10, [this, i](const nav_msgs::Odometry::ConstPtr& o) { onMemberOdom(i, o); },
+          ros::VoidConstPtr(), lockstepHints());
       if (lead_->mobile()) {
         if (lockstep_)
           m.wp_srv = nh_.serviceClient<mrobot_msgs::SetWaypoints>(m.name + "/set_waypoints");
@@ -162,11 +163,12 @@ void TrackingMissionRos::configure() {
 
   connectTeam();
   // the lead's modem: the ranges it receives (remapped to the channel's topic by the launch)
-  range_sub_ = nh_.subscribe("ranges", 1000, &TrackingMissionRos::onRange, this);
+  range_sub_ = nh_.subscribe("ranges", 1000, &TrackingMissionRos::onRange, this, lockstepHints());
   // evaluation only (the error reported in the status), never planning: the target's truth
   bool evaluate = true;
   pnh_.param("evaluate", evaluate, evaluate);
-  if (evaluate) truth_sub_ = nh_.subscribe("target/ground_truth/odom", 10, &TrackingMissionRos::onTruth, this);
+  if (evaluate)
+    truth_sub_ = nh_.subscribe("target/ground_truth/odom", 10, &TrackingMissionRos::onTruth, this, lockstepHints());
   scenario_sub_ = nh_.subscribe("tracking/scenario_start", 1, &TrackingMissionRos::onScenario, this);
   ROS_INFO_STREAM_NAMED("tracking", "mrobot tracking: trial "
                                         << config_.trial_id << " (" << config_.description << "), solution " << solution
@@ -194,9 +196,18 @@ bool TrackingMissionRos::toState(const nav_msgs::Odometry& m, State& out) {
 }
 
 void TrackingMissionRos::onRange(const mrobot_msgs::RangeMeasurement::ConstPtr& m) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  ++ranges_received_;
-  pending_.push_back(*m);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++ranges_received_;
+    pending_.push_back(*m);
+  }
+  inputArrived();
+}
+
+void TrackingMissionRos::inputArrived() {
+  // Under lockstep the clock waits for this node: the event waiting for this input runs at
+  // once instead of at the next poll (callbacks and the poll share one thread).
+  if (lockstep_) tick();
 }
 
 void TrackingMissionRos::onMemberOdom(std::size_t i, const nav_msgs::Odometry::ConstPtr& m) {
@@ -213,15 +224,21 @@ void TrackingMissionRos::onMemberOdom(std::size_t i, const nav_msgs::Odometry::C
                                    "mrobot tracking: ignoring non-finite odometry of " << team_[i].name);
     return;
   }
-  std::lock_guard<std::mutex> lock(mutex_);
-  team_[i].s = s;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    team_[i].s = s;
+  }
+  inputArrived();
 }
 
 void TrackingMissionRos::onTruth(const nav_msgs::Odometry::ConstPtr& m) {
   State s;
   if (!toState(*m, s)) return;
-  std::lock_guard<std::mutex> lock(mutex_);
-  truth_ = s;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    truth_ = s;
+  }
+  inputArrived();
 }
 
 void TrackingMissionRos::onScenario(const std_msgs::Time::ConstPtr& m) {
@@ -231,9 +248,12 @@ void TrackingMissionRos::onScenario(const std_msgs::Time::ConstPtr& m) {
 
 void TrackingMissionRos::onHold(const mrobot_msgs::ClockHold::ConstPtr& m) {
   if (m->client != channel_client_) return;
-  std::lock_guard<std::mutex> lock(mutex_);
-  channel_until_ = m->until;
-  channel_published_ = m->published;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    channel_until_ = m->until;
+    channel_published_ = m->published;
+  }
+  inputArrived();
 }
 
 void TrackingMissionRos::publishHold(const ros::Time& until) {

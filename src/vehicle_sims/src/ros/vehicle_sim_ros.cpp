@@ -188,21 +188,23 @@ void VehicleSimRos::stepTo(const ros::Time& now) {
     }
     if ((stepped_to_ - last_path_).toSec() >= cfg_.path_period_s - 1e-9) samplePath(stepped_to_);
     if ((stepped_to_ - last_path_pub_).toSec() >= cfg_.path_publish_period_s - 1e-9) publishPath(stepped_to_);
+    // The states go out on the grid anchored at the start (or the last reset), each at its
+    // step, whatever the ticks: a tick of several steps publishes each state due in it.
+    if (stepped_to_ + ros::Duration(1e-6) >= next_publish_) {  // (no Time - Duration: t may be 0)
+      publishState(stepped_to_);
+      if (cfg_.publish_period_s <= 0.0)
+        next_publish_ = stepped_to_;
+      else
+        while (next_publish_ <= stepped_to_ + ros::Duration(1e-6)) next_publish_ += ros::Duration(cfg_.publish_period_s);
+    }
   }
   if (n == kMaxSteps) {
     ROS_WARN_STREAM_THROTTLE(5.0, "vehicle_sim_node " << vehicle_->name() << ": fell behind, skipping to now");
     stepped_to_ = now;
-  }
-  // The states go out on the grid anchored at the start (or the last reset), whatever the
-  // ticks: a mission whose events are on that grid finds each state at its time.
-  if (n > 0 && stepped_to_ >= next_publish_ - ros::Duration(1e-6)) {
     publishState(stepped_to_);
-    if (cfg_.publish_period_s <= 0.0)
-      next_publish_ = stepped_to_;
-    else
-      while (next_publish_ <= stepped_to_ + ros::Duration(1e-6)) next_publish_ += ros::Duration(cfg_.publish_period_s);
+    anchorPublishing(stepped_to_);
   }
-  if (n > 0) publishStepReport();  // after the reached events and the state it counts
+  if (n > 0) publishStepReport();  // after the reached events and the states it counts
 }
 
 void VehicleSimRos::resumeIfRestarted(const ros::Time& now) {

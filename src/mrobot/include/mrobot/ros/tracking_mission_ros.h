@@ -12,7 +12,8 @@
  * team's and the target's states at the vehicle step at or before it, and every report the
  * channel has published before it, by the channel's ClockHold count), runs the event, hands
  * a new plan to the UUV sims by their set_waypoints service, and only then lets the clock
- * go on. The result then depends on the seed alone, not on the wall rate.
+ * go on. The result then depends on the seed alone, not on the wall rate. The event runs when
+ * its last input arrives (a 1 ms wall-time poll covers a time that arrives last).
  *
  * Parameters (private): ~trials_file, ~trial (required), ~solution ("uuv" | "lbl"), ~seed,
  * ~team (vehicle names, lead first), ~evaluate (subscribe target/ground_truth/odom, used only
@@ -81,6 +82,12 @@ class TrackingMissionRos : public MissionRos {
   void onScenario(const std_msgs::Time::ConstPtr& m);
   void onHold(const mrobot_msgs::ClockHold::ConstPtr& m);
   void tick();
+  /** After a callback stored an input: under lockstep, runs the event that waited for it. */
+  void inputArrived();
+  /** Small messages, one per event under lockstep: no Nagle delay. */
+  ros::TransportHints lockstepHints() const {
+    return lockstep_ ? ros::TransportHints().tcpNoDelay() : ros::TransportHints();
+  }
   bool inputsReady(const ros::Time& t);
   void runEvent(double t);
   void forwardReports(const std::deque<mrobot_msgs::RangeMeasurement>& batch, double t);
