@@ -73,6 +73,7 @@ void SurveyMissionRos::subscribeCamera(image_transport::ImageTransport& it, cons
       [this](const sensor_msgs::ImageConstPtr& m) {
         image_ = m;
         ++images_received_;
+        if (lockstep_ && pending_) lockstepTick();  // the step waiting for this image goes on
       },
       ros::VoidPtr(), image_transport::TransportHints("raw", hints_));
   info_sub_ = nh_.subscribe<sensor_msgs::CameraInfo>(
@@ -181,10 +182,14 @@ SurveyMissionRos::SurveyMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
 void SurveyMissionRos::onTimer(const ros::TimerEvent&) { stepAt(ros::Time::now()); }
 
 void SurveyMissionRos::stepAt(const ros::Time& now) {
-  if (now.isZero() || !mission_) return;
-  if (!stepping()) return;  // waiting for a start, paused or aborted (the status timer reports it)
+  if (const std::optional<MissionCommands> cmd = stepMission(now)) finishStep(*cmd, now);
+}
+
+std::optional<MissionCommands> SurveyMissionRos::stepMission(const ros::Time& now) {
+  if (now.isZero() || !mission_) return std::nullopt;
+  if (!stepping()) return std::nullopt;  // waiting for a start, paused or aborted (the status timer reports it)
   if (first_tick_.isZero()) first_tick_ = now;
-  if ((now - first_tick_).toSec() < start_delay_s_) return;  // e.g. let a test attach first
+  if ((now - first_tick_).toSec() < start_delay_s_) return std::nullopt;  // e.g. let a test attach first
   TeamObs obs;
   VehicleObs* slots[3] = {&obs.uav, &obs.usv, &obs.uuv};
   int k = 0;
@@ -194,13 +199,15 @@ void SurveyMissionRos::stepAt(const ros::Time& now) {
     o.valid = io.est.has_value() && (now - io.est_stamp).toSec() < stale_timeout_s_;
     if (io.est) o.pose = *io.est;
   }
-  MissionCommands cmd;
   try {
-    cmd = mission_->step(now.toSec(), obs);
+    return mission_->step(now.toSec(), obs);
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM_THROTTLE_NAMED(5.0, "survey", "mrobot survey: mission step failed: " << e.what());
-    return;
+    return std::nullopt;
   }
+}
+
+void SurveyMissionRos::finishStep(const MissionCommands& cmd, const ros::Time& now) {
   execute(cmd, now);
   if (cmd.status_changed || mission_->state() != last_state_) {
     last_state_ = mission_->state();
@@ -454,7 +461,8 @@ bool SurveyMissionRos::inputsReady(const ros::Time& t) {
     if (!io.est || io.est_stamp < grid) return false;
     if (!l.reported || l.report.stepped_to < grid || l.reached_received < l.report.reached) return false;
   }
-  if (camera_until_ <= t || images_received_ < camera_published_) return false;
+  // the camera has taken every frame due by t (its images are awaited when a step uses one)
+  if (camera_until_ <= t) return false;
   return deliveries_.empty() || deliveries_.front() > t;
 }
 
@@ -504,6 +512,19 @@ void SurveyMissionRos::lockstepTick() {
     deliveries_.pop_front();
     ++range_msgs_matched_;
   }
+  if (pending_) {
+    // a step that uses the camera's image waits, with the clock held at its time, until every
+    // frame taken by then has arrived (the camera renders them while the clock goes on)
+    if (images_received_ < camera_published_) {
+      publishHold(pending_time_);
+      return;
+    }
+    const MissionCommands cmd = *pending_;
+    pending_.reset();
+    finishStep(cmd, pending_time_);
+    publishHold(deliveries_.empty() ? next_event_ : std::min(next_event_, deliveries_.front()));
+    return;
+  }
   const ros::Time until = deliveries_.empty() ? next_event_ : std::min(next_event_, deliveries_.front());
   if (now < next_event_ || !inputsReady(next_event_)) {
     publishHold(until);
@@ -511,7 +532,15 @@ void SurveyMissionRos::lockstepTick() {
   }
   const ros::Time t = next_event_;
   next_event_.fromNSec(t.toNSec() + static_cast<std::uint64_t>(period_ns_));
-  stepAt(t);
+  if (const std::optional<MissionCommands> cmd = stepMission(t)) {
+    if ((cmd->footprint_needed || !cmd->photos.empty()) && images_received_ < camera_published_) {
+      pending_ = cmd;
+      pending_time_ = t;
+      publishHold(t);
+      return;
+    }
+    finishStep(*cmd, t);
+  }
   publishHold(deliveries_.empty() ? next_event_ : std::min(next_event_, deliveries_.front()));
 }
 

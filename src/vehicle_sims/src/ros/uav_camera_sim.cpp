@@ -52,6 +52,7 @@ UavCameraSim::UavCameraSim(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
     period_ns_ = std::llround(1e9 / rate_hz);
     next_frame_.fromNSec(static_cast<std::uint64_t>(period_ns_));
     hold_.advertise(nh_, hold_client_);
+    worker_ = std::thread(&UavCameraSim::renderLoop, this);
     // Polls on wall time: the clock waits for this node, so a sim-time timer would never fire.
     wall_timer_ = nh_.createWallTimer(ros::WallDuration(0.001), [this](const ros::WallTimerEvent&) { lockstepPoll(); });
   } else {
@@ -60,6 +61,29 @@ UavCameraSim::UavCameraSim(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   ROS_INFO_STREAM("uav_camera_sim: " << camera_.width_px << "x" << camera_.height_px << " px, target '" << target_.name
                                      << "' " << target_.length_m << " x " << target_.width_m << " m at ("
                                      << target_.pose.position.x() << ", " << target_.pose.position.y() << ")");
+}
+
+UavCameraSim::~UavCameraSim() {
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    stop_ = true;
+  }
+  queue_cv_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+void UavCameraSim::renderLoop() {
+  for (;;) {
+    std::pair<ros::Time, Pose3> frame;
+    {
+      std::unique_lock<std::mutex> lock(queue_mutex_);
+      queue_cv_.wait(lock, [this] { return stop_ || !queue_.empty(); });
+      if (stop_) return;
+      frame = queue_.front();
+      queue_.pop_front();
+    }
+    render(frame.first, frame.second);
+  }
 }
 
 void UavCameraSim::onTimer(const ros::TimerEvent&) {
@@ -79,7 +103,17 @@ void UavCameraSim::lockstepPoll() {
     ros::Time grid;
     grid.fromNSec(next_frame_.toNSec() / step_ns * step_ns);
     if (!pose_ || pose_->first < grid) break;  // not stepped there yet: hold on
-    if (pose_->first > last_stamp_) renderAndPublish();
+    if (pose_->first > last_stamp_) {
+      last_stamp_ = pose_->first;
+      if (pose_->second.position.z() > target_.height_m + 0.05) {  // else the camera is at or below the deck
+        {
+          std::lock_guard<std::mutex> lock(queue_mutex_);
+          queue_.push_back(*pose_);
+        }
+        queue_cv_.notify_one();
+        ++published_;  // counted now: the clock may go on while the worker renders it
+      }
+    }
     next_frame_.fromNSec(next_frame_.toNSec() + static_cast<std::uint64_t>(period_ns_));
   }
   publishHold(next_frame_);
@@ -88,13 +122,17 @@ void UavCameraSim::lockstepPoll() {
 void UavCameraSim::renderAndPublish() {
   last_stamp_ = pose_->first;
   if (pose_->second.position.z() <= target_.height_m + 0.05) return;  // camera at or below the deck
+  render(pose_->first, pose_->second);
+  ++published_;
+}
+
+void UavCameraSim::render(const ros::Time& stamp, const Pose3& pose) {
   cv_bridge::CvImage img;
-  img.header.stamp = pose_->first;
+  img.header.stamp = stamp;
   img.header.frame_id = frame_id_;
   img.encoding = sensor_msgs::image_encodings::BGR8;
-  img.image = renderNadirImage(camera_, pose_->second, target_, rng_, render_);
-  camera_pub_.publish(*img.toImageMsg(), toCameraInfo(camera_, pose_->first, frame_id_));
-  ++published_;
+  img.image = renderNadirImage(camera_, pose, target_, rng_, render_);
+  camera_pub_.publish(*img.toImageMsg(), toCameraInfo(camera_, stamp, frame_id_));
 }
 
 }  // namespace vehicle_sims

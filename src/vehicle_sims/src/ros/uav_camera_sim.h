@@ -11,12 +11,18 @@
  * the frame of the UAV's pose at that time is rendered and published, whatever the wall time
  * it takes, and the ClockHold's `published` counts the images so a consumer can wait for them.
  * Every due frame is rendered (also without subscribers): the noise stream stays the same.
+ * Under lockstep a frame is rendered and published by a worker thread, in order: the clock
+ * goes on once the frame's pose is taken (its ClockHold count includes the frame at once), so
+ * the rendering overlaps the simulation; a consumer that needs the image waits for the count.
  */
 #include "vehicle_sims/ros/clock_hold.h"
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <mutex>
 #include <optional>
 #include <random>
-
-#include <cstdint>
+#include <thread>
 
 #include <image_transport/image_transport.h>
 #include <mrobot_msgs/ClockHold.h>
@@ -33,10 +39,16 @@ class UavCameraSim {
  public:
   /** @throws std::invalid_argument naming a bad parameter (target_truth.*, camera.*, rate_hz). */
   UavCameraSim(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~UavCameraSim();
+  UavCameraSim(const UavCameraSim&) = delete;
+  UavCameraSim& operator=(const UavCameraSim&) = delete;
 
  private:
   void onTimer(const ros::TimerEvent&);
   void renderAndPublish();
+  /** Renders the frame of `pose` at `stamp` and publishes it (image and camera_info). */
+  void render(const ros::Time& stamp, const Pose3& pose);
+  void renderLoop();  ///< the lockstep worker: renders the queued frames in order
   /** Lockstep: renders the frame due at the current sim time once the UAV has stepped to it. */
   void lockstepPoll();
   void publishHold(const ros::Time& until);
@@ -60,6 +72,12 @@ class UavCameraSim {
   std::uint32_t published_ = 0;
   vehicle_sims::ClockHoldPublisher hold_;  // this client's hold on the sim clock
   ros::WallTimer wall_timer_;
+
+  std::mutex queue_mutex_;  // guards queue_ and stop_ (the worker owns rng_ under lockstep)
+  std::condition_variable queue_cv_;
+  std::deque<std::pair<ros::Time, Pose3>> queue_;  ///< frames taken, not yet rendered
+  bool stop_ = false;
+  std::thread worker_;
 };
 
 }  // namespace vehicle_sims

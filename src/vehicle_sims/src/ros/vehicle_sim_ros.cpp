@@ -93,7 +93,7 @@ VehicleSimRos::VehicleSimRos(ros::NodeHandle nh, const NodeConfig& config)
   // once (the state is published once per stamp, see onClock).
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 20, true);
   truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth/odom", 20, true);
-  tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", 100, true);  // as tf2_ros's broadcaster, latched
+  tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", 100, true);           // as tf2_ros's broadcaster, latched
   path_pub_ = nh_.advertise<nav_msgs::Path>("ground_truth/path", 1, true);  // the true track, for rviz
   reached_pub_ = nh_.advertise<mrobot_msgs::Waypoint>("waypoint_reached", 50);
   // Under lockstep a command topic could be read after the clock has moved on: commands come
@@ -195,7 +195,8 @@ void VehicleSimRos::stepTo(const ros::Time& now) {
       if (cfg_.publish_period_s <= 0.0)
         next_publish_ = stepped_to_;
       else
-        while (next_publish_ <= stepped_to_ + ros::Duration(1e-6)) next_publish_ += ros::Duration(cfg_.publish_period_s);
+        while (next_publish_ <= stepped_to_ + ros::Duration(1e-6))
+          next_publish_ += ros::Duration(cfg_.publish_period_s);
     }
   }
   if (n == kMaxSteps) {

@@ -93,7 +93,7 @@ class VehicleSimRos {
 
   bool started_ = false;
   ros::WallTime last_resume_store_;
-  ros::Time stepped_to_;  ///< sim time the model has been advanced to
+  ros::Time stepped_to_;     ///< sim time the model has been advanced to
   ros::Time next_publish_;   ///< the next state due on the publishing grid
   ros::Time last_tf_stamp_;  ///< the stamp of the last tf sent
   bool tf_sent_ = false;

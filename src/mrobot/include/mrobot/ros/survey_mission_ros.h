@@ -16,7 +16,8 @@
  * the simulators, camera and range channel in lockstep mode): the mission steps at the
  * multiples of ~update_period_s of sim time and the clock is held at each until every input
  * due by then has arrived (the vehicles' states and waypoint_reached events by their step
- * reports, the camera's frames by its ClockHold count, the ranges of earlier pings), and the
+ * reports, the frames the camera has taken by its ClockHold, the ranges of earlier pings; a
+ * step that uses the image (footprint, photo) also waits for those frames' images), and the
  * commands go out by service (waypoints, USV heading, ping) before it moves on; a range
  * delivery also holds it. The result is then the same at any clock rate.
  */
@@ -82,6 +83,10 @@ class SurveyMissionRos : public MissionRos {
   void onVehicleOdom(const std::string& v, const nav_msgs::Odometry& m);
   void onTimer(const ros::TimerEvent&);
   void stepAt(const ros::Time& now);  ///< one mission step at sim time `now`
+  /** The engine's step at `now` (nothing while not stepping: not started, paused, failed). */
+  std::optional<MissionCommands> stepMission(const ros::Time& now);
+  /** Carries out a step's commands (the image-dependent ones included) and reports. */
+  void finishStep(const MissionCommands& cmd, const ros::Time& now);
   void setupLockstep();
   void releaseClockOnFault();  ///< lockstep with a rejected configuration: the clock goes on
   void lockstepTick();
@@ -141,6 +146,8 @@ class SurveyMissionRos : public MissionRos {
   ros::WallTimer wall_timer_;
   ros::Time camera_until_;  ///< the camera has published every frame due before this
   std::uint32_t camera_published_ = 0, images_received_ = 0;
+  std::optional<MissionCommands> pending_;  ///< a step that waits for the camera's images
+  ros::Time pending_time_;
   std::deque<ros::Time> deliveries_;  ///< delivery times of the ranges still in flight
   unsigned long range_msgs_ = 0, range_msgs_matched_ = 0;
 };
