@@ -68,8 +68,9 @@ bool SurveyMissionRos::readVehicleNames() {
 }
 
 void SurveyMissionRos::subscribeCamera(image_transport::ImageTransport& it, const std::string& uav) {
+  // under lockstep every frame is counted (the camera renders ahead of the mission): none dropped
   image_sub_ = it.subscribe(
-      uav + "/camera/image_raw", 2,
+      uav + "/camera/image_raw", lockstep_ ? 100 : 2,
       [this](const sensor_msgs::ImageConstPtr& m) {
         image_ = m;
         ++images_received_;

@@ -47,7 +47,8 @@ UavCameraSim::UavCameraSim(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
       },
       ros::VoidConstPtr(), lockstep_ ? ros::TransportHints().tcpNoDelay() : ros::TransportHints());
   image_transport::ImageTransport it(nh_);
-  camera_pub_ = it.advertiseCamera(vehicle + "/camera/image_raw", 2);
+  // under lockstep every frame counts (a consumer waits for it): room for all in flight
+  camera_pub_ = it.advertiseCamera(vehicle + "/camera/image_raw", lockstep_ ? kLockstepQueue : 2);
   if (lockstep_) {
     period_ns_ = std::llround(1e9 / rate_hz);
     next_frame_.fromNSec(static_cast<std::uint64_t>(period_ns_));
@@ -83,6 +84,8 @@ void UavCameraSim::renderLoop() {
       queue_.pop_front();
     }
     render(frame.first, frame.second);
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    --unpublished_;
   }
 }
 
@@ -103,12 +106,17 @@ void UavCameraSim::lockstepPoll() {
     ros::Time grid;
     grid.fromNSec(next_frame_.toNSec() / step_ns * step_ns);
     if (!pose_ || pose_->first < grid) break;  // not stepped there yet: hold on
+    {
+      std::lock_guard<std::mutex> lock(queue_mutex_);
+      if (unpublished_ >= kMaxFramesInFlight) break;  // the worker is behind: hold on
+    }
     if (pose_->first > last_stamp_) {
       last_stamp_ = pose_->first;
       if (pose_->second.position.z() > target_.height_m + 0.05) {  // else the camera is at or below the deck
         {
           std::lock_guard<std::mutex> lock(queue_mutex_);
           queue_.push_back(*pose_);
+          ++unpublished_;
         }
         queue_cv_.notify_one();
         ++published_;  // counted now: the clock may go on while the worker renders it

@@ -13,7 +13,8 @@
  * Every due frame is rendered (also without subscribers): the noise stream stays the same.
  * Under lockstep a frame is rendered and published by a worker thread, in order: the clock
  * goes on once the frame's pose is taken (its ClockHold count includes the frame at once), so
- * the rendering overlaps the simulation; a consumer that needs the image waits for the count.
+ * the rendering overlaps the simulation (at most 4 frames ahead); a consumer that needs the
+ * image waits for the count, and must queue enough images not to drop one.
  */
 #include "vehicle_sims/ros/clock_hold.h"
 #include <condition_variable>
@@ -77,7 +78,10 @@ class UavCameraSim {
   std::condition_variable queue_cv_;
   std::deque<std::pair<ros::Time, Pose3>> queue_;  ///< frames taken, not yet rendered
   bool stop_ = false;
+  int unpublished_ = 0;  ///< frames taken, not yet published
   std::thread worker_;
+  static constexpr int kMaxFramesInFlight = 4;  ///< the clock waits when the worker is this far behind
+  static constexpr int kLockstepQueue = 100;    ///< publisher queue under lockstep (> frames in flight)
 };
 
 }  // namespace vehicle_sims
