@@ -24,6 +24,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -81,7 +82,7 @@ void holdForRecorder(const std::string& recorder, const std::vector<std::string>
           unpublished.push_back(t);
       }
     } else {
-      unsubscribed.push_back("(master not reachable)");
+      unsubscribed.emplace_back("(master not reachable)");
     }
     const ros::WallTime now = ros::WallTime::now();
     if (unsubscribed.empty() && all_subscribed.isZero()) all_subscribed = now;
@@ -114,6 +115,223 @@ struct Client {
   bool dropped = false;  ///< timed out; re-admitted by its next message
 };
 
+/** The node's parameters (see the top of this file). */
+struct ClockParams {
+  double step_s = 0.01, rate = 1.0, max_duration_s = 0.0, start_s = 0.0, lockstep_timeout_s = 30.0;
+  double first_tick_s = 0.0, hold_timeout_s = 30.0;
+  std::vector<std::string> lockstep_clients;
+  std::string recorder, hold_topics;
+};
+
+/** Reads the parameters; throws std::invalid_argument naming the first bad one. */
+ClockParams readParams(const ros::NodeHandle& pnh) {
+  ClockParams p;
+  pnh.param("hold_for_recorder", p.recorder, p.recorder);
+  pnh.param("hold_for_topics", p.hold_topics, p.hold_topics);
+  pnh.param("hold_timeout_s", p.hold_timeout_s, p.hold_timeout_s);
+  pnh.param("step_s", p.step_s, p.step_s);
+  pnh.param("rate", p.rate, p.rate);
+  pnh.param("max_duration_s", p.max_duration_s, p.max_duration_s);
+  pnh.param("start_s", p.start_s, p.start_s);
+  pnh.param("first_tick_s", p.first_tick_s, p.step_s);
+  pnh.param("lockstep_clients", p.lockstep_clients, p.lockstep_clients);
+  pnh.param("lockstep_timeout_s", p.lockstep_timeout_s, p.lockstep_timeout_s);
+  const auto require = [](bool ok, const std::string& name, const std::string& rule, double got) {
+    if (ok) return;
+    std::ostringstream os;
+    os << "~" << name << " must be " << rule << " (got " << got << ")";
+    throw std::invalid_argument(os.str());
+  };
+  require(std::isfinite(p.step_s) && p.step_s > 0.0, "step_s", "> 0", p.step_s);
+  require(std::isfinite(p.rate) && p.rate > 0.0, "rate", "> 0", p.rate);
+  require(std::isfinite(p.max_duration_s) && p.max_duration_s >= 0.0, "max_duration_s", ">= 0", p.max_duration_s);
+  std::ostringstream tick_rule;
+  tick_rule << "in (0, ~step_s = " << p.step_s << "]";
+  require(std::isfinite(p.first_tick_s) && p.first_tick_s > 0.0 && p.first_tick_s <= p.step_s, "first_tick_s",
+          tick_rule.str(), p.first_tick_s);
+  require(std::isfinite(p.start_s) && p.start_s >= 0.0, "start_s", ">= 0", p.start_s);
+  require(std::isfinite(p.hold_timeout_s) && p.hold_timeout_s >= 0.0, "hold_timeout_s", ">= 0", p.hold_timeout_s);
+  require(std::isfinite(p.lockstep_timeout_s) && p.lockstep_timeout_s >= 0.0, "lockstep_timeout_s", ">= 0",
+          p.lockstep_timeout_s);
+  for (const auto& c : p.lockstep_clients)
+    if (c.empty()) throw std::invalid_argument("~lockstep_clients must not contain an empty name");
+  return p;
+}
+
+/**
+ * The clock: ticks of a fixed grid paced on wall time (an absolute schedule, so no drift from
+ * sleep jitter), never past the lockstep barrier, with a rate diagnostic.
+ */
+class SimClock {
+ public:
+  SimClock(ros::NodeHandle& nh, const ClockParams& p)
+      : p_(p),
+        step_ns_(std::llround(p.step_s * 1e9)),
+        start_ns_(std::llround(p.start_s * 1e9)),
+        first_tick_ns_(start_ns_ + std::llround(p.first_tick_s * 1e9)),
+        max_ns_(std::llround(p.max_duration_s * 1e9)),
+        wall_period_(p.step_s / p.rate),
+        diag_(nh) {
+    for (const auto& c : p.lockstep_clients) clients_[c] = Client();
+    // Latched: a node that starts while the clock is held gets the held time on connecting.
+    pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10, true);
+    if (!clients_.empty())
+      hold_sub_ = nh.subscribe<mrobot_msgs::ClockHold>(
+          "sim_clock/hold", 100, [this](const mrobot_msgs::ClockHold::ConstPtr& m) { onHold(*m); }, ros::VoidConstPtr(),
+          ros::TransportHints().tcpNoDelay());  // a hold per event: no Nagle delay
+    // Diagnostics (/diagnostics, once a wall second): the achieved rate of sim time against the
+    // requested one. Held by a lockstep client, the clock is as fast as its slowest client.
+    diag_.setHardwareID("sim_clock");
+    diag_.add("sim clock rate", [this](diagnostic_updater::DiagnosticStatusWrapper& st) { rateStatus(st); });
+  }
+
+  /** Runs until ros::ok() turns false or ~max_duration_s of sim time has been published. */
+  void run() {
+    ROS_INFO_STREAM("sim_clock_node: step "
+                    << p_.step_s << " s, rate " << p_.rate << "x real time"
+                    << (clients_.empty() ? ""
+                                         : ", lockstep with " + std::to_string(clients_.size()) + " hold client(s)"));
+    anchor_wall_ = diag_wall_ = diag_next_ = ros::WallTime::now();
+    while (ros::ok()) {
+      ros::spinOnce();
+      ++diag_loops_;
+      if (held_) ++diag_held_loops_;
+      if (ros::WallTime::now() >= diag_next_) {
+        diag_next_ += ros::WallDuration(1.0);
+        diag_.force_update();
+      }
+      const ros::WallTime wall_now = ros::WallTime::now();
+      const std::int64_t next_tick_ns = published_ns_ < 0 ? first_tick_ns_ : gridTick(ticks_ + 1);  // never t = 0
+      // The first tick is always published (nodes need a valid time to start and to speak).
+      const std::int64_t target_ns = published_ns_ < 0 ? next_tick_ns : std::min(next_tick_ns, barrierLimit(wall_now));
+      if (target_ns <= published_ns_) {  // held by a client
+        whileHeld(wall_now);
+        continue;
+      }
+      if (!publishTick(target_ns)) break;
+    }
+  }
+
+ private:
+  std::int64_t gridTick(long long k) const { return start_ns_ + static_cast<std::int64_t>(k) * step_ns_; }
+
+  void onHold(const mrobot_msgs::ClockHold& m) {
+    auto it = clients_.find(m.client);
+    if (it == clients_.end()) {
+      ROS_WARN_STREAM_THROTTLE(5.0, "sim_clock_node: ignoring a hold from unknown client '" << m.client << "'");
+      return;
+    }
+    if (it->second.dropped) ROS_WARN_STREAM("sim_clock_node: hold client '" << m.client << "' is back");
+    it->second.until_ns = static_cast<std::int64_t>(m.until.toNSec());
+    it->second.waiting = false;
+    it->second.dropped = false;
+  }
+
+  /** The barrier: the least `until` of the clients still in it; a client that has held the
+   *  clock in silence for ~lockstep_timeout_s of wall time is dropped from it. */
+  std::int64_t barrierLimit(const ros::WallTime& wall_now) {
+    std::int64_t limit_ns = std::numeric_limits<std::int64_t>::max();
+    for (auto& [name, c] : clients_) {
+      if (c.dropped) continue;
+      const std::int64_t u = c.until_ns < 0 ? first_tick_ns_ : c.until_ns;  // unheard: hold at the first tick
+      if (published_ns_ >= 0 && u <= published_ns_) {
+        // Clients repeat their hold while the clock waits on them; silence means a dead client.
+        if (!c.waiting) {
+          c.waiting = true;
+          c.waiting_since = wall_now;
+        } else if (p_.lockstep_timeout_s > 0.0 && (wall_now - c.waiting_since).toSec() > p_.lockstep_timeout_s) {
+          ROS_ERROR_STREAM("sim_clock_node: hold client '" << name << "' kept the clock at " << published_ns_ * 1e-9
+                                                           << " s without a word for " << p_.lockstep_timeout_s
+                                                           << " s of wall time; going on without it");
+          c.dropped = true;
+          continue;
+        }
+      }
+      limit_ns = std::min(limit_ns, u);
+    }
+    return limit_ns;
+  }
+
+  /** Repeats the held time while a hold lasts: the simulators repeat their state for a client
+   *  still waiting for it. Not at once: most holds end within a millisecond, and every repeat
+   *  is a message to every node. */
+  void whileHeld(const ros::WallTime& wall_now) {
+    constexpr double kHoldRepeatS = 0.05;  // [s] wall time between repeats of a held time
+    if (!held_) {
+      last_repeat_ = wall_now;
+    } else if ((wall_now - last_repeat_).toSec() >= kHoldRepeatS) {
+      pub_.publish(clk_);
+      last_repeat_ = wall_now;
+    }
+    held_ = true;
+    ros::WallDuration(0.0002).sleep();
+  }
+
+  /** Publishes `target_ns` and sleeps to the next tick's wall time; false at ~max_duration_s. */
+  bool publishTick(std::int64_t target_ns) {
+    if (held_) {  // resume pacing from now: a hold must not be followed by a burst
+      held_ = false;
+      anchor_wall_ = ros::WallTime::now();
+      anchor_ticks_ = ticks_;
+    }
+    clk_.clock.fromNSec(static_cast<std::uint64_t>(target_ns));
+    pub_.publish(clk_);
+    published_ns_ = target_ns;
+    if (target_ns == gridTick(ticks_ + 1)) ++ticks_;  // a tick of the grid
+    if (p_.max_duration_s > 0.0 && published_ns_ - start_ns_ >= max_ns_) {
+      ROS_INFO_STREAM("sim_clock_node: reached max_duration_s = " << p_.max_duration_s);
+      return false;
+    }
+    const ros::WallTime next =
+        anchor_wall_ + ros::WallDuration(static_cast<double>(ticks_ - anchor_ticks_) * wall_period_);
+    const ros::WallTime now = ros::WallTime::now();
+    if (next > now) (next - now).sleep();
+    return true;
+  }
+
+  void rateStatus(diagnostic_updater::DiagnosticStatusWrapper& st) {
+    constexpr double kLagRatio = 0.8;  // below this fraction of the requested rate: falling behind
+    const ros::WallTime w = ros::WallTime::now();
+    const double dw = (w - diag_wall_).toSec();
+    const double ds = (std::max<std::int64_t>(published_ns_, 0) - diag_sim_ns_) * 1e-9;
+    const double achieved = dw > 0.0 ? ds / dw : 0.0;
+    const double held_share =
+        diag_loops_ > 0 ? static_cast<double>(diag_held_loops_) / static_cast<double>(diag_loops_) : 0.0;
+    st.add("requested rate", p_.rate);
+    st.add("achieved rate", achieved);
+    st.add("sim time [s]", std::max<std::int64_t>(published_ns_, 0) * 1e-9);
+    st.add("share of loops held by lockstep clients", held_share);
+    if (published_ns_ < 0)
+      st.summary(diagnostic_msgs::DiagnosticStatus::WARN, "not started (waiting for the recorder)");
+    else if (held_share > 0.5)
+      st.summary(diagnostic_msgs::DiagnosticStatus::OK, "held by lockstep clients most of the time");
+    else if (achieved < kLagRatio * p_.rate)
+      st.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "sim falling behind: %.2f of the requested %.2f x real time",
+                  achieved, p_.rate);
+    else
+      st.summaryf(diagnostic_msgs::DiagnosticStatus::OK, "%.2f x real time", achieved);
+    diag_wall_ = w;
+    diag_sim_ns_ = std::max<std::int64_t>(published_ns_, 0);
+    diag_held_loops_ = diag_loops_ = 0;
+  }
+
+  const ClockParams p_;
+  const std::int64_t step_ns_, start_ns_, first_tick_ns_, max_ns_;
+  const double wall_period_;  ///< [s] wall time per tick
+  std::map<std::string, Client> clients_;
+  ros::Publisher pub_;
+  ros::Subscriber hold_sub_;
+  rosgraph_msgs::Clock clk_;
+  ros::WallTime anchor_wall_, last_repeat_;
+  long long ticks_ = 0, anchor_ticks_ = 0;
+  std::int64_t published_ns_ = -1;
+  bool held_ = false;
+  diagnostic_updater::Updater diag_;
+  std::int64_t diag_sim_ns_ = 0;
+  ros::WallTime diag_wall_, diag_next_;
+  long long diag_held_loops_ = 0, diag_loops_ = 0;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -122,195 +340,19 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "sim_clock");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
-  double step_s = 0.01, rate = 1.0, max_duration_s = 0.0, start_s = 0.0, lockstep_timeout_s = 30.0, first_tick_s = 0.0;
-  std::vector<std::string> lockstep_clients;
-  std::string recorder, hold_topics;
-  double hold_timeout_s = 30.0;
-  pnh.param("hold_for_recorder", recorder, recorder);
-  pnh.param("hold_for_topics", hold_topics, hold_topics);
-  pnh.param("hold_timeout_s", hold_timeout_s, hold_timeout_s);
-  pnh.param("step_s", step_s, step_s);
-  pnh.param("rate", rate, rate);
-  pnh.param("max_duration_s", max_duration_s, max_duration_s);
-  pnh.param("start_s", start_s, start_s);
-  pnh.param("first_tick_s", first_tick_s, step_s);
-  pnh.param("lockstep_clients", lockstep_clients, lockstep_clients);
-  pnh.param("lockstep_timeout_s", lockstep_timeout_s, lockstep_timeout_s);
-  if (!std::isfinite(step_s) || step_s <= 0.0) {
-    ROS_ERROR_STREAM("sim_clock_node: ~step_s must be > 0 (got " << step_s << ")");
-    return 1;
-  }
-  if (!std::isfinite(rate) || rate <= 0.0) {
-    ROS_ERROR_STREAM("sim_clock_node: ~rate must be > 0 (got " << rate << ")");
-    return 1;
-  }
-  if (!std::isfinite(max_duration_s) || max_duration_s < 0.0) {
-    ROS_ERROR_STREAM("sim_clock_node: ~max_duration_s must be >= 0 (got " << max_duration_s << ")");
-    return 1;
-  }
-  if (!std::isfinite(first_tick_s) || first_tick_s <= 0.0 || first_tick_s > step_s) {
-    ROS_ERROR_STREAM("sim_clock_node: ~first_tick_s must be in (0, ~step_s = " << step_s << "] (got " << first_tick_s
-                                                                               << ")");
-    return 1;
-  }
-  if (!std::isfinite(start_s) || start_s < 0.0) {
-    ROS_ERROR_STREAM("sim_clock_node: ~start_s must be >= 0 (got " << start_s << ")");
-    return 1;
-  }
-  if (!std::isfinite(hold_timeout_s) || hold_timeout_s < 0.0) {
-    ROS_ERROR_STREAM("sim_clock_node: ~hold_timeout_s must be >= 0 (got " << hold_timeout_s << ")");
-    return 1;
-  }
-  if (!std::isfinite(lockstep_timeout_s) || lockstep_timeout_s < 0.0) {
-    ROS_ERROR_STREAM("sim_clock_node: ~lockstep_timeout_s must be >= 0 (got " << lockstep_timeout_s << ")");
-    return 1;
-  }
-  std::map<std::string, Client> clients;
-  for (const auto& c : lockstep_clients) {
-    if (c.empty()) {
-      ROS_ERROR_STREAM("sim_clock_node: ~lockstep_clients must not contain an empty name");
-      return 1;
+  try {
+    const ClockParams p = readParams(pnh);
+    SimClock clock(nh, p);
+    if (!p.recorder.empty()) {
+      std::vector<std::string> topics;
+      std::istringstream is(p.hold_topics);
+      for (std::string t; is >> t;) topics.push_back(ros::names::resolve(t));
+      holdForRecorder(ros::names::resolve(p.recorder), topics, p.hold_timeout_s);
     }
-    clients[c] = Client();
-  }
-  // Latched: a node that starts while the clock is held gets the held time on connecting.
-  ros::Publisher pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10, true);
-  if (!recorder.empty()) {
-    std::vector<std::string> topics;
-    std::istringstream is(hold_topics);
-    for (std::string t; is >> t;) topics.push_back(ros::names::resolve(t));
-    holdForRecorder(ros::names::resolve(recorder), topics, hold_timeout_s);
-  }
-  ros::Subscriber hold_sub;
-  if (!clients.empty()) {
-    hold_sub = nh.subscribe<mrobot_msgs::ClockHold>(
-        "sim_clock/hold", 100,
-        [&clients](const mrobot_msgs::ClockHold::ConstPtr& m) {
-          auto it = clients.find(m->client);
-          if (it == clients.end()) {
-            ROS_WARN_STREAM_THROTTLE(5.0, "sim_clock_node: ignoring a hold from unknown client '" << m->client << "'");
-            return;
-          }
-          if (it->second.dropped) ROS_WARN_STREAM("sim_clock_node: hold client '" << m->client << "' is back");
-          it->second.until_ns = static_cast<std::int64_t>(m->until.toNSec());
-          it->second.waiting = false;
-          it->second.dropped = false;
-        },
-        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());  // a hold per event: no Nagle delay
-  }
-  ROS_INFO_STREAM("sim_clock_node: step "
-                  << step_s << " s, rate " << rate << "x real time"
-                  << (clients.empty() ? "" : ", lockstep with " + std::to_string(clients.size()) + " hold client(s)"));
-
-  const std::int64_t step_ns = std::llround(step_s * 1e9);
-  const std::int64_t start_ns = std::llround(start_s * 1e9);
-  const std::int64_t first_tick_ns = start_ns + std::llround(first_tick_s * 1e9);
-  const std::int64_t max_ns = std::llround(max_duration_s * 1e9);
-  const double wall_period = step_s / rate;
-  ros::WallTime anchor_wall = ros::WallTime::now();
-  long long ticks = 0, anchor_ticks = 0;
-  std::int64_t published_ns = -1;
-  bool held = false;
-  ros::WallTime last_repeat;
-  constexpr double kHoldRepeatS = 0.05;  // [s] wall time between repeats of a held time
-  rosgraph_msgs::Clock clk;
-
-  // Diagnostics (/diagnostics, once a wall second): the achieved rate of sim time against the
-  // requested one. Held by a lockstep client, the clock is as fast as its slowest client.
-  diagnostic_updater::Updater diag(nh);
-  diag.setHardwareID("sim_clock");
-  std::int64_t diag_sim_ns = 0;
-  ros::WallTime diag_wall = ros::WallTime::now(), diag_next = diag_wall;
-  long long diag_held_loops = 0, diag_loops = 0;
-  const double lag_ratio = 0.8;  // below this fraction of the requested rate: falling behind
-  diag.add("sim clock rate", [&](diagnostic_updater::DiagnosticStatusWrapper& st) {
-    const ros::WallTime w = ros::WallTime::now();
-    const double dw = (w - diag_wall).toSec();
-    const double ds = (std::max<std::int64_t>(published_ns, 0) - diag_sim_ns) * 1e-9;
-    const double achieved = dw > 0.0 ? ds / dw : 0.0;
-    const double held_share =
-        diag_loops > 0 ? static_cast<double>(diag_held_loops) / static_cast<double>(diag_loops) : 0.0;
-    st.add("requested rate", rate);
-    st.add("achieved rate", achieved);
-    st.add("sim time [s]", std::max<std::int64_t>(published_ns, 0) * 1e-9);
-    st.add("share of loops held by lockstep clients", held_share);
-    if (published_ns < 0)
-      st.summary(diagnostic_msgs::DiagnosticStatus::WARN, "not started (waiting for the recorder)");
-    else if (held_share > 0.5)
-      st.summary(diagnostic_msgs::DiagnosticStatus::OK, "held by lockstep clients most of the time");
-    else if (achieved < lag_ratio * rate)
-      st.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "sim falling behind: %.2f of the requested %.2f x real time",
-                  achieved, rate);
-    else
-      st.summaryf(diagnostic_msgs::DiagnosticStatus::OK, "%.2f x real time", achieved);
-    diag_wall = w;
-    diag_sim_ns = std::max<std::int64_t>(published_ns, 0);
-    diag_held_loops = diag_loops = 0;
-  });
-
-  while (ros::ok()) {
-    ros::spinOnce();
-    ++diag_loops;
-    if (held) ++diag_held_loops;
-    if (ros::WallTime::now() >= diag_next) {
-      diag_next += ros::WallDuration(1.0);
-      diag.force_update();
-    }
-    const std::int64_t next_tick_ns =
-        published_ns < 0 ? first_tick_ns : start_ns + static_cast<std::int64_t>(ticks + 1) * step_ns;  // never t = 0
-    std::int64_t limit_ns = std::numeric_limits<std::int64_t>::max();
-    const ros::WallTime wall_now = ros::WallTime::now();
-    for (auto& [name, c] : clients) {
-      if (c.dropped) continue;
-      const std::int64_t u = c.until_ns < 0 ? first_tick_ns : c.until_ns;  // unheard: hold at the first tick
-      if (published_ns >= 0 && u <= published_ns) {
-        // Clients repeat their hold while the clock waits on them; silence means a dead client.
-        if (!c.waiting) {
-          c.waiting = true;
-          c.waiting_since = wall_now;
-        } else if (lockstep_timeout_s > 0.0 && (wall_now - c.waiting_since).toSec() > lockstep_timeout_s) {
-          ROS_ERROR_STREAM("sim_clock_node: hold client '" << name << "' kept the clock at " << published_ns * 1e-9
-                                                           << " s without a word for " << lockstep_timeout_s
-                                                           << " s of wall time; going on without it");
-          c.dropped = true;
-          continue;
-        }
-      }
-      limit_ns = std::min(limit_ns, u);
-    }
-    // The first tick is always published (nodes need a valid time to start and to speak).
-    const std::int64_t target_ns = published_ns < 0 ? next_tick_ns : std::min(next_tick_ns, limit_ns);
-    if (target_ns <= published_ns) {  // held by a client
-      if (!held) {
-        last_repeat = wall_now;
-      } else if ((wall_now - last_repeat).toSec() >= kHoldRepeatS) {
-        // Repeat the held time while a hold lasts: the simulators repeat their state for a
-        // client still waiting for it. Not at once: most holds end within a millisecond, and
-        // every repeat is a message to every node.
-        pub.publish(clk);
-        last_repeat = wall_now;
-      }
-      held = true;
-      ros::WallDuration(0.0002).sleep();
-      continue;
-    }
-    if (held) {  // resume pacing from now: a hold must not be followed by a burst
-      held = false;
-      anchor_wall = ros::WallTime::now();
-      anchor_ticks = ticks;
-    }
-    clk.clock.fromNSec(static_cast<std::uint64_t>(target_ns));
-    pub.publish(clk);
-    published_ns = target_ns;
-    if (target_ns == start_ns + static_cast<std::int64_t>(ticks + 1) * step_ns) ++ticks;  // a tick of the grid
-    if (max_duration_s > 0.0 && published_ns - start_ns >= max_ns) {
-      ROS_INFO_STREAM("sim_clock_node: reached max_duration_s = " << max_duration_s);
-      break;
-    }
-    // Absolute schedule: no drift accumulates from sleep jitter.
-    const ros::WallTime next = anchor_wall + ros::WallDuration(static_cast<double>(ticks - anchor_ticks) * wall_period);
-    const ros::WallTime now = ros::WallTime::now();
-    if (next > now) (next - now).sleep();
+    clock.run();
+  } catch (const std::exception& e) {
+    ROS_ERROR_STREAM("sim_clock_node: " << e.what());
+    return 1;
   }
   return 0;
 }

@@ -36,7 +36,11 @@ class SimClockRateTest(unittest.TestCase):
         self.assertLess(ratio, rospy.get_param("~ratio_max"), "the clock runs faster than its rate")
         with lock:
             stamps = [s for _, s in samples]
-        self.assertTrue(all(b > a for a, b in zip(stamps, stamps[1:])), "clock not strictly increasing")
+        # /clock is latched: on connecting, the latched tick can arrive beside the same tick
+        # published at that moment, so the first two stamps may be equal; after that, strictly
+        # increasing
+        self.assertGreaterEqual(stamps[1], stamps[0], "clock went backwards")
+        self.assertTrue(all(b > a for a, b in zip(stamps[1:], stamps[2:])), "clock not strictly increasing")
 
         # The clock stops at max_duration_s (wait for silence).
         max_d = rospy.get_param("~max_duration_s")

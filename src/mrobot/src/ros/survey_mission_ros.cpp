@@ -135,7 +135,7 @@ void SurveyMissionRos::connectVehicle(const std::string& v) {
   io.stop_pub = nh_.advertise<mrobot_msgs::WaypointList>(io.name + "/waypoints", 1);
 }
 
-SurveyMissionRos::SurveyMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+SurveyMissionRos::SurveyMissionRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
   status_pub_ = pnh_.advertise<mrobot_msgs::MissionStatus>("status", 10, true);
   initRunState(pnh_);
   status_timer_ = nh_.createTimer(ros::Duration(1.0), &SurveyMissionRos::onStatusTimer, this);

@@ -48,7 +48,7 @@ ros::Time stepAtOrBefore(const ros::Time& t) {
 
 }  // namespace
 
-TrackingMissionRos::TrackingMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+TrackingMissionRos::TrackingMissionRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
   // Relative names (a mission runs inside any namespace); a second mission next to this one
   // remaps its outputs (launch/tracking.launch, solution:=both).
   status_pub_ = pnh_.advertise<mrobot_msgs::MissionStatus>("status", 10, true);

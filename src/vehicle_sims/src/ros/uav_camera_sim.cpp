@@ -13,7 +13,7 @@
 
 namespace vehicle_sims {
 
-UavCameraSim::UavCameraSim(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
+UavCameraSim::UavCameraSim(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh) {
   RosParamSource p(pnh);
   camera_ = loadCameraModel(p);
   target_ = loadTargetModel(p);

@@ -39,7 +39,7 @@ namespace vehicle_sims {
 class UavCameraSim {
  public:
   /** @throws std::invalid_argument naming a bad parameter (target_truth.*, camera.*, rate_hz). */
-  UavCameraSim(ros::NodeHandle nh, ros::NodeHandle pnh);
+  UavCameraSim(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
   ~UavCameraSim();
   UavCameraSim(const UavCameraSim&) = delete;
   UavCameraSim& operator=(const UavCameraSim&) = delete;

@@ -78,7 +78,7 @@ Waypoint fromMsg(const mrobot_msgs::Waypoint& m, const std::string& vehicle, con
   return w;
 }
 
-VehicleSimRos::VehicleSimRos(ros::NodeHandle nh, const NodeConfig& config)
+VehicleSimRos::VehicleSimRos(const ros::NodeHandle& nh, const NodeConfig& config)
     : nh_(nh),
       cfg_(config),
       vehicle_(makeVehicle(config.vehicle)),

@@ -37,7 +37,7 @@ Waypoint fromMsg(const mrobot_msgs::Waypoint& msg, const std::string& vehicle, c
 class VehicleSimRos {
  public:
   /** Builds the vehicle from `config` (throws std::invalid_argument) and advertises everything. */
-  VehicleSimRos(ros::NodeHandle nh, const NodeConfig& config);
+  VehicleSimRos(const ros::NodeHandle& nh, const NodeConfig& config);
   ~VehicleSimRos();
 
  private:

@@ -49,7 +49,7 @@ namespace mrobot {
 class SurveyMissionRos : public MissionRos {
  public:
   /** Never throws on bad parameters: logs ROS_ERROR, publishes state FAULT and stays idle. */
-  SurveyMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+  SurveyMissionRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
   std::string name() const override { return "survey"; }
   std::vector<std::string> vehicles() const override;
   std::string linkTopic() const override;

@@ -51,7 +51,7 @@ namespace mrobot {
 class TrackingMissionRos : public MissionRos {
  public:
   /** Never throws on bad parameters: logs ROS_ERROR, publishes state FAULT and stays idle. */
-  TrackingMissionRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+  TrackingMissionRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
   std::string name() const override { return "tracking"; }
   std::vector<std::string> vehicles() const override;
   std::string linkTopic() const override { return "ranges"; }
