@@ -9,8 +9,6 @@
 namespace vehicle_sims {
 namespace {
 
-using vehicle_sims::kPi;
-
 void requireFinite(double v, const char* name) {
   if (!std::isfinite(v)) {
     std::ostringstream os;

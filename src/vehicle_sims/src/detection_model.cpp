@@ -7,7 +7,7 @@
 
 namespace vehicle_sims {
 
-TabulatedDetectionModel::TabulatedDetectionModel(std::shared_ptr<const DetectionModel> inner, double min_db,
+TabulatedDetectionModel::TabulatedDetectionModel(const std::shared_ptr<const DetectionModel>& inner, double min_db,
                                                  double max_db, double step_db)
     : min_db_(min_db), max_db_(max_db), step_db_(step_db) {
   if (!inner) throw std::invalid_argument("TabulatedDetectionModel: inner model is null");

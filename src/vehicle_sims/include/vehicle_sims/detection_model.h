@@ -39,8 +39,8 @@ class DetectionModel {
 class TabulatedDetectionModel : public DetectionModel {
  public:
   /** @throws std::invalid_argument if min_db >= max_db, step_db <= 0 or inner is null. */
-  TabulatedDetectionModel(std::shared_ptr<const DetectionModel> inner, double min_db = -40.0, double max_db = 80.0,
-                          double step_db = 0.1);
+  TabulatedDetectionModel(const std::shared_ptr<const DetectionModel>& inner, double min_db = -40.0,
+                          double max_db = 80.0, double step_db = 0.1);
   DetectionOperatingPoint operatingPoint(double snr_db) const override;
 
  private:

@@ -121,7 +121,8 @@ ChannelNodeConfig loadChannelNodeConfig(const ros::NodeHandle& pnh) {
   return c;
 }
 
-AcousticChannelNode::AcousticChannelNode(ros::NodeHandle nh, ros::NodeHandle pnh, const ChannelNodeConfig& config)
+AcousticChannelNode::AcousticChannelNode(ros::NodeHandle nh, const ros::NodeHandle& pnh,
+                                         const ChannelNodeConfig& config)
     : config_(config),
       channel_(config.acoustics, config.channel,
                makeInformationOptimalDetectionModel(config.detection_dof, config.detection_prior)),
@@ -216,7 +217,8 @@ void AcousticChannelNode::publishHold(const ros::Time& until) { hold_.hold(until
 
 bool AcousticChannelNode::statesAt(const ros::Time& t) const {
   const std::int64_t step_ns = static_cast<std::int64_t>(std::llround(kVehicleStepS * 1e9));
-  const double grid = static_cast<double>(static_cast<std::int64_t>(t.toNSec()) / step_ns * step_ns) * 1e-9;
+  const std::int64_t grid_ns = static_cast<std::int64_t>(t.toNSec()) / step_ns * step_ns;  // the step at or before t
+  const double grid = static_cast<double>(grid_ns) * 1e-9;
   auto ok = [grid](const Pose2& p) { return p.valid && p.stamp >= grid - 1e-6; };
   if (!ok(target_)) return false;
   if (config_.lbl_beacons.empty())

@@ -54,7 +54,7 @@ ChannelNodeConfig loadChannelNodeConfig(const ros::NodeHandle& pnh);
 
 class AcousticChannelNode {
  public:
-  AcousticChannelNode(ros::NodeHandle nh, ros::NodeHandle pnh, const ChannelNodeConfig& config);
+  AcousticChannelNode(ros::NodeHandle nh, const ros::NodeHandle& pnh, const ChannelNodeConfig& config);
 
  private:
   struct Pose2 {
