@@ -265,14 +265,18 @@ void VehicleSimRos::anchorPublishing(const ros::Time& stamp) {
   next_publish_ = stamp + ros::Duration(cfg_.publish_period_s);
 }
 
+Pose VehicleSimRos::estimateInOdom() const {
+  Pose p = vehicle_->estimatedPose();
+  p.x -= fix_offset_.x();
+  p.y -= fix_offset_.y();
+  return p;
+}
+
 void VehicleSimRos::publishTf(const ros::Time& stamp) {
   // The navigation solution split the REP 105 way: <v>/odom -> <v>/base_link is the
   // continuous dead-reckoned pose, map -> <v>/odom the accumulated position fixes; their
   // composition is the vehicle's estimate in map.
-  const Pose est = vehicle_->estimatedPose();
-  Pose in_odom = est;
-  in_odom.x -= fix_offset_.x();
-  in_odom.y -= fix_offset_.y();
+  const Pose in_odom = estimateInOdom();
   tf2_msgs::TFMessage tfs;
   tfs.transforms.push_back(transform(stamp, cfg_.frame_id, odom_frame_, fix_offset_.x(), fix_offset_.y(), 0.0, 0.0));
   tfs.transforms.push_back(transform(stamp, odom_frame_, child_frame_, in_odom.x, in_odom.y, in_odom.z, in_odom.yaw));
@@ -280,10 +284,7 @@ void VehicleSimRos::publishTf(const ros::Time& stamp) {
 }
 
 void VehicleSimRos::publishOdometry(const ros::Time& stamp) {
-  const Pose est = vehicle_->estimatedPose();
-  Pose in_odom = est;
-  in_odom.x -= fix_offset_.x();
-  in_odom.y -= fix_offset_.y();
+  const Pose in_odom = estimateInOdom();
   nav_msgs::Odometry odom = toOdom(in_odom, vehicle_->estimatedTwist(), stamp, odom_frame_, child_frame_);
   if (const auto* uuv = dynamic_cast<const Uuv*>(vehicle_.get())) {
     const Eigen::Matrix2d& P = uuv->estimateCovariance();

@@ -46,6 +46,8 @@ class VehicleSimRos {
   void stepTo(const ros::Time& now);
   /** The state at `stamp` on the publishing schedule: tf (once per stamp), odometry, truth. */
   void publishState(const ros::Time& stamp);
+  /** The estimated pose in <v>/odom: the estimate less the accumulated position fixes. */
+  Pose estimateInOdom() const;
   void publishTf(const ros::Time& stamp);
   /** The publishing grid: every publish_period_s from `stamp` (the start or a reset). */
   void anchorPublishing(const ros::Time& stamp);
