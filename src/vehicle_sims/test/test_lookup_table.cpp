@@ -46,11 +46,11 @@ TEST(LookupTable1D, CoversTheRequestedRangeWhenTheStepDoesNotDivideIt) {
 TEST(LookupTable1D, RejectsABadRangeOrStepNamingTheTable) {
   const auto f = [](double x) { return x; };
   for (const auto& [lo, hi, step] : std::vector<std::array<double, 3>>{{1.0, 1.0, 0.1},
-                                                                        {2.0, 1.0, 0.1},
-                                                                        {0.0, 1.0, 0.0},
-                                                                        {0.0, 1.0, -1.0},
-                                                                        {0.0, std::nan(""), 0.1},
-                                                                        {0.0, 1.0, std::nan("")}}) {
+                                                                       {2.0, 1.0, 0.1},
+                                                                       {0.0, 1.0, 0.0},
+                                                                       {0.0, 1.0, -1.0},
+                                                                       {0.0, std::nan(""), 0.1},
+                                                                       {0.0, 1.0, std::nan("")}}) {
     try {
       (void)LookupTable1D::tabulate(lo, hi, step, f, "MyTable");
       ADD_FAILURE() << "accepted [" << lo << ", " << hi << "] step " << step;

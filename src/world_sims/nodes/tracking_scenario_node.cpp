@@ -19,7 +19,6 @@
 #include <string>
 #include <vector>
 
-#include <mrobot_msgs/ClockHold.h>
 #include <mrobot_msgs/ResetVehicle.h>
 #include <mrobot_msgs/SetWaypoints.h>
 #include <ros/ros.h>
@@ -33,6 +32,7 @@
 #include "tracking_planner/trial_world.h"
 #include <vehicle_sims/process_lifetime.h>
 #include <vehicle_sims/master_watch.h>
+#include <vehicle_sims/ros/clock_hold.h>
 
 namespace {
 
@@ -203,25 +203,21 @@ int main(int argc, char** argv) {
   }
   tf2_ros::StaticTransformBroadcaster static_tf;
   publishDatum(nh, static_tf, p.datum);
-  ros::Publisher hold_pub = nh.advertise<mrobot_msgs::ClockHold>("sim_clock/hold", 10, true);
-  auto hold = [&](const ros::Time& until) {
-    mrobot_msgs::ClockHold h;
-    h.client = p.hold_client;
-    h.until = until;
-    hold_pub.publish(h);
-  };
-  // Keep the clock at its first tick during the set-up, repeating the hold once a wall second
-  // (the clock takes silence for death) while this thread waits for the services.
+  vehicle_sims::ClockHoldPublisher hold;
+  hold.advertise(nh, p.hold_client);
+  // Keep the clock at its first tick during the set-up while this thread waits for the
+  // services; the wall timer lets ClockHoldPublisher repeat the hold once a wall second (the
+  // clock takes silence for death).
   ros::Time held_until(0, 1);
   std::mutex held_mutex;
   ros::AsyncSpinner spinner(1);
   ros::WallTimer heartbeat;
   if (p.lockstep) {
-    hold(held_until);
+    hold.hold(held_until);
     spinner.start();
-    heartbeat = nh.createWallTimer(ros::WallDuration(1.0), [&](const ros::WallTimerEvent&) {
+    heartbeat = nh.createWallTimer(ros::WallDuration(0.25), [&](const ros::WallTimerEvent&) {
       std::lock_guard<std::mutex> lock(held_mutex);
-      hold(held_until);
+      hold.hold(held_until);
     });
   }
   if (!resetTeam(nh, p) || !setUpTarget(nh, p)) return 1;
@@ -233,7 +229,7 @@ int main(int argc, char** argv) {
   if (p.lockstep) {
     std::lock_guard<std::mutex> lock(held_mutex);
     held_until = ros::TIME_MAX;
-    hold(held_until);
+    hold.hold(held_until);
   }
   ROS_INFO_STREAM("tracking_scenario: trial " << p.cfg.trial_id << " set up, mission starts at t = " << m.data.toSec()
                                               << " s; target " << p.cfg.trajectory.name << " at "
