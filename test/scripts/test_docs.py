@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Docs that match the code: the README's layout table names every launch file and script,
-the fidelity pages are one per package, and no tracked file carries process words (issue
+"""Docs that match the code: the README's layout table names every launch file and script
+(top-level and each package's own), the fidelity pages are one per package, and no tracked file carries process words (issue
 numbers, who wrote what). Usage: test_docs.py [JUNIT_FILE]"""
 import os
 import re
@@ -32,7 +32,10 @@ class Docs(unittest.TestCase):
     def test_layout_names_every_launch_file_and_script(self):
         layout = readme_layout()
         missing = []
-        for folder in ("launch", "scripts"):
+        folders = ["launch", "scripts"] + [os.path.join("src", p, sub) for p in PACKAGES for sub in ("launch", "scripts")]
+        for folder in folders:
+            if not os.path.isdir(os.path.join(WS, folder)):
+                continue
             for name in sorted(os.listdir(os.path.join(WS, folder))):
                 if os.path.isfile(os.path.join(WS, folder, name)) and name not in layout:
                     missing.append(folder + "/" + name)
