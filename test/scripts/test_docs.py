@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Docs that match the code: the README's layout table names every launch file and script
-(top-level and each package's own), the fidelity pages are one per package, and no tracked file carries process words (issue
-numbers, who wrote what). Usage: test_docs.py [JUNIT_FILE]"""
+(top-level and each package's own), the fidelity pages are one per package, and no tracked
+file carries process words (issue numbers, who wrote what). Usage: test_docs.py [JUNIT_FILE]"""
 import os
 import re
 import subprocess
