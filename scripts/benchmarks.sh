@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs every benchmark of the workspace and a ROS rate check, and writes the raw figures to
+# Runs every benchmark of the workspace and the ROS missions' rate checks, and writes the raw figures to
 # docs/results/benchmarks.csv and the table docs/results/benchmarks.md (through
 # scripts/make_benchmarks_md.py), with the machine, date and commit. Each Google Benchmark
 # figure is the median of REPS repetitions (default 5), with its min and max.
@@ -71,15 +71,24 @@ done
 echo "benchmarks: vehicle_sims/sim_benchmark"
 devel/lib/vehicle_sims/sim_benchmark --repeats "$REPS" > "$raw/sim_benchmark.txt"
 if [ "$ROS" = 1 ]; then
-  # achieved sim rate of a ROS mission at a requested 300x (search, small grid, no rviz)
+  # achieved sim rate of each ROS mission under lockstep (the requested rate is a ceiling), no
+  # rviz, no recorder: the search on its small grid at 300x, the survey (barge) at 1000x and
+  # 1500 s of tracking trial 1 at 1000x. Each writes ros_rate_<mission>_<rate>.json.
   export ROS_MASTER_URI="http://127.0.0.1:${MROBOT_MASTER_PORT:-11521}"
-  roslaunch --core -p "${ROS_MASTER_URI##*:}" > /dev/null 2>&1 &
-  core=$!
-  roslaunch --wait launch/search.launch rate:=300 overlay:="$MROBOT_WS/test/config/search_small.yaml" \
-    uuv_config:="$MROBOT_WS/test/config/search_uuv_fast.yaml" > "$raw/ros.log" 2>&1 &
-  mission=$!
-  python3 scripts/wait_mission.py --timeout 300 --json "$raw/ros_rate.json" > /dev/null 2>&1 || true
-  kill -INT "$mission" 2>/dev/null || true; sleep 3; kill -INT "$core" 2>/dev/null || true; wait 2>/dev/null || true
+  rate_check() {  # mission rate [launch args...]
+    local mission=$1 rate=$2; shift 2
+    echo "benchmarks: ROS $mission mission at ${rate}x"
+    roslaunch --core -p "${ROS_MASTER_URI##*:}" > /dev/null 2>&1 &
+    local core=$!
+    roslaunch --wait "launch/$mission.launch" rate:="$rate" "$@" > "$raw/ros_$mission.log" 2>&1 &
+    local launch=$!
+    python3 scripts/wait_mission.py --timeout 600 --json "$raw/ros_rate_${mission}_${rate}.json" > /dev/null 2>&1 || true
+    kill -INT "$launch" 2>/dev/null || true; sleep 3; kill -INT "$core" 2>/dev/null || true; wait 2>/dev/null || true
+  }
+  rate_check search 300 overlay:="$MROBOT_WS/test/config/search_small.yaml" \
+    uuv_config:="$MROBOT_WS/test/config/search_uuv_fast.yaml"
+  rate_check survey 1000 target:=barge
+  rate_check tracking 1000 max_duration_s:=1500
 fi
 base_args=()
 # the README quotes the published table only

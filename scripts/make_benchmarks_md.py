@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Turns the raw output of scripts/benchmarks.sh into docs/results/benchmarks.csv and .md.
 
---raw DIR (Google Benchmark JSON files, sim_benchmark.txt, ros_rate.json) -> CSV rows
+--raw DIR (Google Benchmark JSON files, sim_benchmark.txt, ros_rate_<mission>_<rate>.json) -> CSV rows
 (benchmark, median, min, max, unit, repetitions, and with --baseline-raw the baseline's
 median/min/max measured in the same run) -> the Markdown table, and with --readme the
 README's table between its "benchmarks:begin" and "benchmarks:end" markers. With --from-csv
@@ -30,7 +30,7 @@ TARGETS = [
     ("bench_replan/BM_Replan_", "<=", 5.0),
     ("tracking_planner_bench/BM_Replan", "<=", 200.0),
     ("sim_benchmark/real_time_factor_4_vehicles", ">=", 100.0),
-    ("ros/search_mission_achieved_rate_at_300x", ">=", 100.0),
+    ("ros/", ">=", 100.0),  # every ROS mission's achieved rate
 ]
 FIELDS = ["benchmark", "median", "min", "max", "unit", "repetitions", "baseline_median", "baseline_min",
           "baseline_max"]
@@ -96,7 +96,7 @@ def main():
     if not a.from_csv:
         rows, ctx = [], {}
         for p in sorted(glob.glob(os.path.join(a.raw, "*.json"))):
-            if os.path.basename(p) == "ros_rate.json":
+            if os.path.basename(p).startswith("ros_rate"):
                 continue
             r, c = from_gbench(p)
             rows += r
@@ -104,11 +104,12 @@ def main():
         sim = os.path.join(a.raw, "sim_benchmark.txt")
         if os.path.exists(sim):
             rows += from_sim(sim)
-        ros = os.path.join(a.raw, "ros_rate.json")
-        if os.path.exists(ros):
+        for ros in sorted(glob.glob(os.path.join(a.raw, "ros_rate_*.json"))):
+            mission, rate = os.path.basename(ros)[len("ros_rate_"):-len(".json")].rsplit("_", 1)
             j = json.load(open(ros))
-            rows.append({"benchmark": "ros/search_mission_achieved_rate_at_300x", "median": j.get("achieved_rate", 0.0),
-                         "min": "", "max": "", "unit": "x real time (%s)" % j.get("state", "?"), "repetitions": 1})
+            rows.append({"benchmark": "ros/%s_mission_achieved_rate_at_%sx" % (mission, rate),
+                         "median": j.get("achieved_rate", 0.0), "min": "", "max": "",
+                         "unit": "x real time (%s)" % j.get("state", "?"), "repetitions": 1})
         if not rows:
             print("make_benchmarks_md: no benchmark output in %s" % a.raw, file=sys.stderr)
             return 1
