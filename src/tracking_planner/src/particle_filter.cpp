@@ -22,6 +22,17 @@ void require(bool ok, const char* field, double value, const char* what) {
 }
 }  // namespace
 
+MotionModel motionModelFromString(const std::string& s) {
+  if (s == "running_average") return MotionModel::kRunningAverage;
+  if (s == "constant_velocity") return MotionModel::kConstantVelocity;
+  throw std::invalid_argument("particle_filter: 'motion_model' must be running_average or constant_velocity, got '" +
+                              s + "'");
+}
+
+std::string toString(MotionModel m) {
+  return m == MotionModel::kConstantVelocity ? "constant_velocity" : "running_average";
+}
+
 void ParticleFilterConfig::validate() const {
   require(num_particles >= 1, "num_particles", num_particles, "must be >= 1");
   require(init_sigma_m > 0.0 && std::isfinite(init_sigma_m), "init_sigma_m", init_sigma_m, "must be > 0");
@@ -38,6 +49,12 @@ void ParticleFilterConfig::validate() const {
   require(outlier_probability >= 0.0 && outlier_probability < 1.0, "outlier_probability", outlier_probability,
           "must be in [0, 1)");
   require(outlier_extent_m > 0.0, "outlier_extent_m", outlier_extent_m, "must be > 0");
+  if (motion_model != MotionModel::kRunningAverage && motion_model != MotionModel::kConstantVelocity)
+    throw std::invalid_argument("particle_filter: 'motion_model' is not a known motion model");
+  require(cv_accel_psd_m2_s3 >= 0.0 && std::isfinite(cv_accel_psd_m2_s3), "cv_accel_psd_m2_s3", cv_accel_psd_m2_s3,
+          "must be finite and >= 0");
+  require(cv_initial_velocity_sigma_mps >= 0.0 && std::isfinite(cv_initial_velocity_sigma_mps),
+          "cv_initial_velocity_sigma_mps", cv_initial_velocity_sigma_mps, "must be finite and >= 0");
 }
 
 ParticleFilter::ParticleFilter(const ParticleFilterConfig& config, std::uint64_t seed) : config_(config), rng_(seed) {
@@ -49,6 +66,12 @@ ParticleFilter::ParticleFilter(const ParticleFilterConfig& config, std::uint64_t
   ll_.setZero(n);
   nx_.setZero(n);
   ny_.setZero(n);
+  if (constantVelocity()) {
+    vx_.setZero(n);
+    vy_.setZero(n);
+    nvx_.setZero(n);
+    nvy_.setZero(n);
+  }
   // The velocity window holds one entry per update; reserve for a dense (1 s) update rate.
   history_.reserve(static_cast<std::size_t>(config_.velocity_window_s) + 16);
 }
@@ -61,13 +84,26 @@ void ParticleFilter::drawStandardNormals() {
   }
 }
 
+void ParticleFilter::drawVelocities(const Eigen::Vector2d& mean, double sigma) {
+  boost::random::normal_distribution<double> n01(0.0, 1.0);
+  for (Eigen::Index i = 0; i < vx_.size(); ++i) {
+    nvx_[i] = n01(rng_);
+    nvy_[i] = n01(rng_);
+  }
+  vx_ = mean.x() + sigma * nvx_;
+  vy_ = mean.y() + sigma * nvy_;
+}
+
 void ParticleFilter::initialize(const Eigen::Vector2d& mean, double sigma_m, double t_s) {
   if (!mean.allFinite()) throw std::invalid_argument("particle_filter: initialize mean is not finite");
   require(sigma_m > 0.0 && std::isfinite(sigma_m), "sigma_m", sigma_m, "must be > 0");
   require(std::isfinite(t_s), "t_s", t_s, "must be finite");
+  // constant_velocity: the replaced cloud's weighted velocity, taken before it is redrawn
+  const Eigen::Vector2d v0 = constantVelocity() && velocity_known_ ? velocityEstimate() : Eigen::Vector2d::Zero();
   drawStandardNormals();
   x_ = mean.x() + sigma_m * nx_;
   y_ = mean.y() + sigma_m * ny_;
+  if (constantVelocity()) drawVelocities(v0, config_.cv_initial_velocity_sigma_mps);
   w_.setConstant(1.0 / static_cast<double>(x_.size()));
   weights_uniform_ = true;
   t_s_ = t_s;
@@ -78,6 +114,7 @@ void ParticleFilter::initialize(const Eigen::Vector2d& mean, double sigma_m, dou
 
 void ParticleFilter::reinitialize(const Eigen::Vector2d& mean, double sigma_m, double t_s) {
   initialize(mean, sigma_m, t_s);
+  if (constantVelocity()) return;  // no history; velocities drawn by initialize()
   history_.clear();
   velocity_.setZero();
   velocity_known_ = false;
@@ -101,6 +138,7 @@ void ParticleFilter::reinitializeMixture(const std::vector<Eigen::Vector2d>& mea
   require(sigma_m > 0.0 && std::isfinite(sigma_m), "sigma_m", sigma_m, "must be > 0");
   require(std::isfinite(t_s), "t_s", t_s, "must be finite");
   const int n = config_.num_particles;
+  const Eigen::Vector2d v0 = constantVelocity() && velocity_known_ ? velocityEstimate() : Eigen::Vector2d::Zero();
   drawStandardNormals();
   // Systematic allotment: particle i goes to the component whose cumulative weight first
   // exceeds u0 + i / N.
@@ -119,11 +157,13 @@ void ParticleFilter::reinitializeMixture(const std::vector<Eigen::Vector2d>& mea
     x_[i] = means[k].x() + sigma_m * nx_[i];
     y_[i] = means[k].y() + sigma_m * ny_[i];
   }
+  if (constantVelocity()) drawVelocities(v0, config_.cv_initial_velocity_sigma_mps);
   w_.setConstant(1.0 / static_cast<double>(n));
   weights_uniform_ = true;
   t_s_ = t_s;
   t_applied_ = t_s;
   initialized_ = true;
+  if (constantVelocity()) return;  // no history (see reinitialize())
   history_.clear();
   velocity_.setZero();
   velocity_known_ = false;
@@ -137,6 +177,12 @@ void ParticleFilter::reinitializeMixture(const std::vector<Eigen::Vector2d>& mea
 
 void ParticleFilter::resetVelocity() {
   applyMotion();  // the interval so far moved with the old v-hat and jitter
+  if (constantVelocity()) {
+    drawVelocities(Eigen::Vector2d::Zero(), config_.cv_initial_velocity_sigma_mps);
+    velocity_known_ = false;
+    cv_has_first_update_ = false;
+    return;
+  }
   history_.clear();
   velocity_.setZero();
   velocity_known_ = false;
@@ -159,17 +205,53 @@ void ParticleFilter::predictTo(double t_s) {
 }
 
 Eigen::Vector2d ParticleFilter::pendingDrift() const {
+  // constant_velocity: the weighted mean of the particles' drifts v_i dt (weights are fixed
+  // between updates)
+  if (constantVelocity()) return velocityEstimate() * (t_s_ - t_applied_);
   return velocity_ * (t_s_ - t_applied_);  // Eqs. 5.1-5.2: v-hat ts (cos h-hat, sin h-hat)
 }
 
 double ParticleFilter::pendingVariance() const {
   const double dt = t_s_ - t_applied_;
   const double q = config_.position_diffusion_m_per_sqrt_s;
+  if (constantVelocity()) return config_.cv_accel_psd_m2_s3 * dt * dt * dt / 3.0 + q * q * dt;
   return jitter_sigma_ * jitter_sigma_ * dt * dt + q * q * dt;
+}
+
+Eigen::Vector2d ParticleFilter::velocityEstimate() const {
+  if (constantVelocity()) return Eigen::Vector2d((w_ * vx_).sum(), (w_ * vy_).sum());
+  return velocity_;
+}
+
+void ParticleFilter::applyConstantVelocityMotion(double dt) {
+  // Cholesky factor of the per-axis (p, v) noise covariance
+  // [[q dt^3/3 + d^2 dt, q dt^2/2], [q dt^2/2, q dt]]
+  const double q = config_.cv_accel_psd_m2_s3;
+  const double d = config_.position_diffusion_m_per_sqrt_s;
+  const double ppp = q * dt * dt * dt / 3.0 + d * d * dt;
+  const double l11 = std::sqrt(ppp);
+  const double l21 = l11 > 0.0 ? q * dt * dt / 2.0 / l11 : 0.0;
+  const double l22 = std::sqrt(std::max(q * dt - l21 * l21, 0.0));
+  boost::random::normal_distribution<double> n01(0.0, 1.0);
+  for (Eigen::Index i = 0; i < x_.size(); ++i) {
+    nx_[i] = n01(rng_);
+    ny_[i] = n01(rng_);
+    nvx_[i] = n01(rng_);
+    nvy_[i] = n01(rng_);
+  }
+  x_ += vx_ * dt + l11 * nx_;
+  y_ += vy_ * dt + l11 * ny_;
+  vx_ += l21 * nx_ + l22 * nvx_;
+  vy_ += l21 * ny_ + l22 * nvy_;
 }
 
 void ParticleFilter::applyMotion() {
   if (!(t_s_ > t_applied_)) return;
+  if (constantVelocity()) {
+    applyConstantVelocityMotion(t_s_ - t_applied_);
+    t_applied_ = t_s_;
+    return;
+  }
   const Eigen::Vector2d drift = pendingDrift();
   const double var = pendingVariance();
   if (var > 0.0) {
@@ -280,14 +362,35 @@ void ParticleFilter::systematicResample() {
     while (u > cum && j < n - 1) cum += w_[++j];
     nx_[i] = x_[j];
     ny_[i] = y_[j];
+    if (constantVelocity()) {
+      nvx_[i] = vx_[j];
+      nvy_[i] = vy_[j];
+    }
   }
   x_.swap(nx_);
   y_.swap(ny_);
+  if (constantVelocity()) {
+    vx_.swap(nvx_);
+    vy_.swap(nvy_);
+  }
   w_.setConstant(1.0 / n);
   weights_uniform_ = true;
 }
 
+void ParticleFilter::recordConstantVelocityUpdate() {
+  // The weighted velocity counts as known once fixes span min_velocity_baseline_s.
+  if (!cv_has_first_update_) {
+    cv_has_first_update_ = true;
+    cv_first_update_t_ = t_s_;
+  }
+  if (t_s_ - cv_first_update_t_ >= config_.min_velocity_baseline_s) velocity_known_ = true;
+}
+
 void ParticleFilter::recordEstimate() {
+  if (constantVelocity()) {
+    recordConstantVelocityUpdate();
+    return;
+  }
   const Eigen::Vector2d m = mean();
   // An estimate implying a speed above max_speed since the last recorded one is a jump of a
   // multimodal posterior (e.g. onto a false-alarm range), not target motion: keep it out of
@@ -349,14 +452,26 @@ double ParticleFilter::mahalanobis2(const Eigen::Vector2d& z, const Eigen::Matri
 }
 
 double ParticleFilter::nearestParticleDistance(const Eigen::Vector2d& z) const {
+  if (constantVelocity()) {
+    const double dt = t_s_ - t_applied_;
+    return std::sqrt(((x_ + vx_ * dt - z.x()).square() + (y_ + vy_ * dt - z.y()).square()).minCoeff());
+  }
   const Eigen::Vector2d d = pendingDrift();
   const double best = ((x_ + (d.x() - z.x())).square() + (y_ + (d.y() - z.y())).square()).minCoeff();
   return std::sqrt(best);
 }
 
-Eigen::Vector2d ParticleFilter::particle(int i) const { return Eigen::Vector2d(x_[i], y_[i]) + pendingDrift(); }
+Eigen::Vector2d ParticleFilter::particle(int i) const {
+  if (constantVelocity()) return Eigen::Vector2d(x_[i], y_[i]) + Eigen::Vector2d(vx_[i], vy_[i]) * (t_s_ - t_applied_);
+  return Eigen::Vector2d(x_[i], y_[i]) + pendingDrift();
+}
 
 std::vector<Eigen::Vector2d> ParticleFilter::particles() const {
+  if (constantVelocity()) {
+    std::vector<Eigen::Vector2d> out(static_cast<std::size_t>(x_.size()));
+    for (Eigen::Index i = 0; i < x_.size(); ++i) out[static_cast<std::size_t>(i)] = particle(static_cast<int>(i));
+    return out;
+  }
   const Eigen::Vector2d d = pendingDrift();
   std::vector<Eigen::Vector2d> out(static_cast<std::size_t>(x_.size()));
   for (Eigen::Index i = 0; i < x_.size(); ++i) out[static_cast<std::size_t>(i)] = Eigen::Vector2d(x_[i], y_[i]) + d;
@@ -369,6 +484,14 @@ TrackerState ParticleFilter::state() const {
   s.initialized = initialized_;
   s.num_updates = num_updates_;
   s.position = mean();
+  if (constantVelocity()) {
+    s.position_covariance = constantVelocityCovariance(s.position);
+    s.position_covariance.diagonal().array() += pendingVariance();
+    s.velocity = velocityEstimate();
+    s.speed_mps = s.velocity.norm();
+    s.heading_rad = s.speed_mps > 0.0 ? std::atan2(s.velocity.y(), s.velocity.x()) : 0.0;
+    return s;
+  }
   // weighted covariance of the cloud about its mean (a lazy expression: no temporaries),
   // plus the spread of the motion still pending (see predictTo)
   const Eigen::Vector2d c = s.position - pendingDrift();
@@ -383,9 +506,29 @@ TrackerState ParticleFilter::state() const {
   return s;
 }
 
-Eigen::Vector2d ParticleFilter::predictMean(double horizon_s) const { return mean() + velocity_ * horizon_s; }
+Eigen::Matrix2d ParticleFilter::constantVelocityCovariance(const Eigen::Vector2d& mean) const {
+  const double dt = t_s_ - t_applied_;
+  const auto dx = x_ + vx_ * dt - mean.x();
+  const auto dy = y_ + vy_ * dt - mean.y();
+  const double cxy = (w_ * dx * dy).sum();
+  Eigen::Matrix2d c;
+  c << (w_ * dx.square()).sum(), cxy, cxy, (w_ * dy.square()).sum();
+  return c;
+}
+
+Eigen::Vector2d ParticleFilter::predictMean(double horizon_s) const {
+  if (constantVelocity()) return mean() + velocityEstimate() * horizon_s;
+  return mean() + velocity_ * horizon_s;
+}
 
 std::vector<Eigen::Vector2d> ParticleFilter::predictParticles(double horizon_s) const {
+  if (constantVelocity()) {
+    const double dt = t_s_ - t_applied_ + horizon_s;
+    std::vector<Eigen::Vector2d> out(static_cast<std::size_t>(x_.size()));
+    for (Eigen::Index i = 0; i < x_.size(); ++i)
+      out[static_cast<std::size_t>(i)] = Eigen::Vector2d(x_[i] + vx_[i] * dt, y_[i] + vy_[i] * dt);
+    return out;
+  }
   std::vector<Eigen::Vector2d> out = particles();
   for (auto& p : out) p += velocity_ * horizon_s;
   return out;

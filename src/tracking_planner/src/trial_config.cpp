@@ -164,7 +164,8 @@ void applyTracker(const YAML::Node& n, TrackerConfig& c, const std::string& w) {
     checkKeys(f, wf,
               {"num_particles", "init_sigma_m", "position_diffusion_m_per_sqrt_s", "velocity_sigma_mps",
                "unknown_velocity_sigma_mps", "velocity_window_s", "min_velocity_baseline_s", "max_speed_mps",
-               "resample_ess_fraction", "outlier_probability", "outlier_extent_m"});
+               "resample_ess_fraction", "outlier_probability", "outlier_extent_m", "motion_model",
+               "cv_accel_psd_m2_s3", "cv_initial_velocity_sigma_mps"});
     get(f, "num_particles", p.num_particles, wf);
     get(f, "init_sigma_m", p.init_sigma_m, wf);
     get(f, "position_diffusion_m_per_sqrt_s", p.position_diffusion_m_per_sqrt_s, wf);
@@ -176,6 +177,15 @@ void applyTracker(const YAML::Node& n, TrackerConfig& c, const std::string& w) {
     get(f, "resample_ess_fraction", p.resample_ess_fraction, wf);
     get(f, "outlier_probability", p.outlier_probability, wf);
     get(f, "outlier_extent_m", p.outlier_extent_m, wf);
+    std::string model = toString(p.motion_model);
+    get(f, "motion_model", model, wf);
+    try {
+      p.motion_model = motionModelFromString(model);
+    } catch (const std::invalid_argument&) {
+      fail(wf + ".motion_model", "must be running_average or constant_velocity, got '" + model + "'");
+    }
+    get(f, "cv_accel_psd_m2_s3", p.cv_accel_psd_m2_s3, wf);
+    get(f, "cv_initial_velocity_sigma_mps", p.cv_initial_velocity_sigma_mps, wf);
   }
 }
 
@@ -351,6 +361,9 @@ void dumpTracker(Dump& d, const TrackerConfig& t) {
   d.real("resample_ess_fraction", t.filter.resample_ess_fraction);
   d.real("outlier_probability", t.filter.outlier_probability);
   d.real("outlier_extent_m", t.filter.outlier_extent_m);
+  d.text("motion_model", toString(t.filter.motion_model));
+  d.real("cv_accel_psd_m2_s3", t.filter.cv_accel_psd_m2_s3);
+  d.real("cv_initial_velocity_sigma_mps", t.filter.cv_initial_velocity_sigma_mps);
   d.end();
   d.end();
 }
