@@ -122,7 +122,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_paths tracking_trials
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(t test_world_acoustics test_trilateration test_particle_filter test_mission test_fault_trial test_tracking_lead test_target_tracker)
+  foreach(t test_world_acoustics test_trilateration test_particle_filter test_particle_filter_cv test_mission test_fault_trial test_tracking_lead test_target_tracker)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_compile_options(${t} PRIVATE ${TP_WARN})
     target_link_libraries(${t} ${PROJECT_NAME}_core ${PROJECT_NAME}_paths gtest_main)

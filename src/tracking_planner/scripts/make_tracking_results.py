@@ -54,6 +54,15 @@ MANOEUVRE = {
     "C_36deg_60s": "manoeuvre_C_36deg_60s.yaml",
     "D_11deg_60s": "manoeuvre_D_11deg_60s.yaml",
 }
+# variant jobs, one directory per variant under data/<job>/: job -> (trials, solutions, variant ->
+# trials file under config/tracking/). `--run --only <job>` reruns a job.
+VARIANT_JOBS = {
+    "manoeuvre": (MANOEUVRE_TRIALS, "uuv", {v: os.path.join("variants", f) for v, f in MANOEUVRE.items()}),
+    # per-particle velocity state: the default (running_average) and the variant on the same seeds
+    "velocity_state": ([1, 7, 8, 9, 21, 26, 27, 28], "uuv,uuv-ranges",
+                       {"running_average": "trials.yaml",
+                        "constant_velocity": os.path.join("variants", "constant_velocity.yaml")}),
+}
 FIG_DECIMATE_S = 10  # figure runs are committed at one row per 10 s
 LOSS_S = 2000.0  # fault trial 38: UUV 3 lost at t = 2000 s (config/tracking/trials.yaml)
 
@@ -103,13 +112,14 @@ def run_matrix(a):
             str(a.threads), "--no-progress", "--out", os.path.join(a.work, "fault")]
     if want("fault"):
         run("fault", argv, 4 * a.seeds)
-    for v, f in MANOEUVRE.items():
-        if not want("manoeuvre"):
-            break
-        argv = [a.bin, "--trial", ",".join(str(t) for t in MANOEUVRE_TRIALS), "--solution", "uuv", "--seeds",
-                str(a.seeds), "--threads", str(a.threads), "--no-progress", "--no-runs", "--trials-file",
-                os.path.join(CONFIG, "variants", f), "--out", os.path.join(a.work, "manoeuvre", v)]
-        run("manoeuvre_" + v, argv, len(MANOEUVRE_TRIALS) * a.seeds)
+    for job, (vtrials, sols, variants) in VARIANT_JOBS.items():
+        if not want(job):
+            continue
+        for v, f in variants.items():
+            argv = [a.bin, "--trial", ",".join(str(t) for t in vtrials), "--solution", sols, "--seeds",
+                    str(a.seeds), "--threads", str(a.threads), "--no-progress", "--no-runs", "--trials-file",
+                    os.path.join(CONFIG, f), "--out", os.path.join(a.work, job, v)]
+            run(job + "_" + v, argv, len(vtrials) * len(sols.split(",")) * a.seeds)
     for reading, f in READINGS.items():
         with open(os.path.join(a.work, "snr_%s.csv" % reading), "w") as out:
             subprocess.run([a.bin, "--snr-table", "--trials-file", os.path.join(CONFIG, f)], check=True, stdout=out)
@@ -173,12 +183,14 @@ def collect(work):
         p = os.path.join(work, "snr_%s.csv" % reading)
         if os.path.exists(p):
             shutil.copy(p, os.path.join(DATA, "snr_%s.csv" % reading))
-    if os.path.isdir(os.path.join(work, "manoeuvre")):
-        for v in sorted(os.listdir(os.path.join(work, "manoeuvre"))):
-            dst = os.path.join(DATA, "manoeuvre", v)
+    for job in VARIANT_JOBS:
+        if not os.path.isdir(os.path.join(work, job)):
+            continue
+        for v in sorted(os.listdir(os.path.join(work, job))):
+            dst = os.path.join(DATA, job, v)
             os.makedirs(dst, exist_ok=True)
             for f in ("summary.csv", "stats.csv", "verdicts.csv"):
-                shutil.copy(os.path.join(work, "manoeuvre", v, f), os.path.join(dst, f))
+                shutil.copy(os.path.join(work, job, v, f), os.path.join(dst, f))
     print("collected into", DATA)
 
 
@@ -381,6 +393,56 @@ def ci(xs):
     return "%.2f ± %.2f" % (statistics.mean(xs), t * statistics.stdev(xs) / len(xs) ** 0.5)
 
 
+def velocity_state_lines():
+    """Section: constant_velocity vs running_average (data/velocity_state/<model>/stats.csv)."""
+    d = os.path.join(DATA, "velocity_state")
+    models = ("running_average", "constant_velocity")
+    if not all(os.path.isfile(os.path.join(d, m, "stats.csv")) for m in models):
+        return []
+    st = {m: {(int(r["trial"]), r["solution"]): r for r in read_csv(os.path.join(d, m, "stats.csv"))} for m in models}
+    seeds = sorted({int(r["seed"]) for r in read_csv(os.path.join(d, models[1], "summary.csv"))})
+    trials, sols, _ = VARIANT_JOBS["velocity_state"]
+    meta = trial_meta()
+    L = ["| trial | conf. | traj. | target (kn) | solution | running-average RMSE ± 95 % | fixes/run | RMSE/PCRLB | "
+         "constant-velocity RMSE ± 95 % | fixes/run | RMSE/PCRLB | verdict |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    count = {"constant_velocity better": 0, "running_average better": 0, "tie": 0, "untestable": 0}
+    for t in trials:
+        for s in sols.split(","):
+            a, b = st[models[0]].get((t, s)), st[models[1]].get((t, s))
+            if not (a and b):
+                continue
+            lo = lambda r: fnum(r["rmse_mean_m"]) - fnum(r["rmse_ci95_m"])  # noqa: E731
+            hi = lambda r: fnum(r["rmse_mean_m"]) + fnum(r["rmse_ci95_m"])  # noqa: E731
+            if min(fnum(a["fixes_per_run"]), fnum(b["fixes_per_run"])) < 30:
+                v = "untestable"
+            elif hi(b) < lo(a):
+                v = "constant_velocity better"
+            elif hi(a) < lo(b):
+                v = "running_average better"
+            else:
+                v = "tie"
+            count[v] += 1
+            m = meta[t]
+            L.append("| %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                t, m["config"], m["traj"], m["kn"], s, cell(a), f1(fnum(a["fixes_per_run"]), 0),
+                f1(fnum(a["rmse_over_pcrlb"]), 2), cell(b), f1(fnum(b["fixes_per_run"]), 0),
+                f1(fnum(b["rmse_over_pcrlb"]), 2), v))
+    timing = [r for r in read_csv(os.path.join(DATA, "timing.csv")) if r["job"].startswith("velocity_state_")] \
+        if os.path.exists(os.path.join(DATA, "timing.csv")) else []
+    wall = (" Wall time of its `--run` step: %d runs in %.1f min (--threads %s)." % (
+        sum(int(r["runs"]) for r in timing), sum(float(r["wall_s"]) for r in timing) / 60.0, timing[0]["threads"])
+            if timing else "")
+    return ["## Per-particle velocity state (variant)", "",
+            "Beyond the thesis: the particle filter's `motion_model: constant_velocity` (each particle carries "
+            "(x, y, vx, vy), nearly-constant-velocity model; v-hat is the weighted particle velocity; "
+            "`config/tracking/variants/constant_velocity.yaml`, model and parameters in "
+            "`docs/fidelity/tracking_planner.md`) against the default running-average velocity, default acoustics, "
+            "the same %d seeds (%s..%s), `data/velocity_state/<model>/` (`make_tracking_results.py --run --only "
+            "velocity_state --seeds %d`).%s RMSE [m], mean ± 95 %% interval; verdict: \"<model> better\" only when "
+            "the intervals are disjoint, \"untestable\" below 30 fixes per run, else \"tie\". Counts: **%s**." % (
+                len(seeds), seeds[0], seeds[-1], len(seeds), wall, counts_text(count)), ""] + L + [""]
+
+
 def fault_lines():
     d = os.path.join(DATA, "fault")
     if not os.path.isdir(d):
@@ -462,7 +524,7 @@ def timing_lines():
     p = os.path.join(DATA, "timing.csv")
     if not os.path.exists(p):
         return []
-    rows = read_csv(p)
+    rows = [r for r in read_csv(p) if not r["job"].startswith("velocity_state_")]
     runs = sum(int(r["runs"]) for r in rows)
     wall = sum(float(r["wall_s"]) for r in rows)
     main = [r for r in rows if r["job"].endswith("_main") or r["job"].endswith("_ranges")]
@@ -579,6 +641,7 @@ def write_page():
               "UUV RMSE [m], mean ± 95 % interval.", ""]
         P += ml
         P.append("")
+    P += velocity_state_lines()
     fl = fault_lines()
     if fl:
         P += ["## Fault trial (beyond the thesis): one UUV lost mid-mission", "",
@@ -630,7 +693,8 @@ def main():
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--work", default="/tmp/tracking_matrix")
-    ap.add_argument("--only", help="with --run: only these jobs (comma list of %s, fault, manoeuvre)" % ", ".join(JOBS))
+    ap.add_argument("--only", help="with --run: only these jobs (comma list of %s, fault, %s)" % (
+        ", ".join(JOBS), ", ".join(VARIANT_JOBS)))
     a = ap.parse_args()
     if a.run:
         run_matrix(a)

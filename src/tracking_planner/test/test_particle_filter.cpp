@@ -151,11 +151,10 @@ TEST(ParticleFilter, RejectsBadInput) {
   EXPECT_THROW(pf.updatePosition(Vector2d(0, 0), -Eigen::Matrix2d::Identity()), std::invalid_argument);
 }
 
-TEST(ParticleFilter, UpdatesAllocateNothing) {
-#ifdef MROBOT_TEST_ASAN
-  GTEST_SKIP() << "malloc belongs to AddressSanitizer in this build";
-#endif
-  ParticleFilter pf(ParticleFilterConfig(), 3);
+namespace {
+/** Steady-state update cycles of a filter with `cfg` allocate nothing; a cloud copy does. */
+void expectUpdatesAllocateNothing(const ParticleFilterConfig& cfg) {
+  ParticleFilter pf(cfg, 3);
   pf.initialize(Vector2d(1000, 1000), 10.0, 0.0);
   const std::vector<RangeObservation> obs{{{700, 700}, 424.0, 1.0}, {{700, 2700}, 1720.0, 1.0}};
   std::vector<double> log_lik(1000, -1.0);
@@ -185,6 +184,23 @@ TEST(ParticleFilter, UpdatesAllocateNothing) {
   g_count_allocations = false;
   EXPECT_GT(g_allocations.load(), 0);
   EXPECT_EQ(copy.size(), 1000u);
+}
+}  // namespace
+
+TEST(ParticleFilter, UpdatesAllocateNothing) {
+#ifdef MROBOT_TEST_ASAN
+  GTEST_SKIP() << "malloc belongs to AddressSanitizer in this build";
+#endif
+  expectUpdatesAllocateNothing(ParticleFilterConfig());
+}
+
+TEST(ParticleFilter, ConstantVelocityUpdatesAllocateNothing) {
+#ifdef MROBOT_TEST_ASAN
+  GTEST_SKIP() << "malloc belongs to AddressSanitizer in this build";
+#endif
+  ParticleFilterConfig cfg;
+  cfg.motion_model = MotionModel::kConstantVelocity;
+  expectUpdatesAllocateNothing(cfg);
 }
 
 TEST(ParticleFilter, ResultDoesNotDependOnHowOftenItPredicts) {
