@@ -400,11 +400,18 @@ def velocity_state_lines():
     if not all(os.path.isfile(os.path.join(d, m, "stats.csv")) for m in models):
         return []
     st = {m: {(int(r["trial"]), r["solution"]): r for r in read_csv(os.path.join(d, m, "stats.csv"))} for m in models}
-    seeds = sorted({int(r["seed"]) for r in read_csv(os.path.join(d, models[1], "summary.csv"))})
+    runs = {m: read_csv(os.path.join(d, m, "summary.csv")) for m in models}
+    seeds = sorted({int(r["seed"]) for r in runs[models[1]]})
+
+    def final(m, t, s):  # mean error at the end of the mission [m]
+        x = [fnum(r["final_error_m"]) for r in runs[m] if int(r["trial"]) == t and r["solution"] == s]
+        return sum(x) / len(x) if x else float("nan")
+
     trials, sols, _ = VARIANT_JOBS["velocity_state"]
     meta = trial_meta()
     L = ["| trial | conf. | traj. | target (kn) | solution | running-average RMSE ± 95 % | fixes/run | RMSE/PCRLB | "
-         "constant-velocity RMSE ± 95 % | fixes/run | RMSE/PCRLB | verdict |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+         "final error | constant-velocity RMSE ± 95 % | fixes/run | RMSE/PCRLB | final error | verdict |",
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     count = {"constant_velocity better": 0, "running_average better": 0, "tie": 0, "untestable": 0}
     for t in trials:
         for s in sols.split(","):
@@ -423,10 +430,10 @@ def velocity_state_lines():
                 v = "tie"
             count[v] += 1
             m = meta[t]
-            L.append("| %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            L.append("| %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 t, m["config"], m["traj"], m["kn"], s, cell(a), f1(fnum(a["fixes_per_run"]), 0),
-                f1(fnum(a["rmse_over_pcrlb"]), 2), cell(b), f1(fnum(b["fixes_per_run"]), 0),
-                f1(fnum(b["rmse_over_pcrlb"]), 2), v))
+                f1(fnum(a["rmse_over_pcrlb"]), 2), f1(final(models[0], t, s), 0), cell(b),
+                f1(fnum(b["fixes_per_run"]), 0), f1(fnum(b["rmse_over_pcrlb"]), 2), f1(final(models[1], t, s), 0), v))
     timing = [r for r in read_csv(os.path.join(DATA, "timing.csv")) if r["job"].startswith("velocity_state_")] \
         if os.path.exists(os.path.join(DATA, "timing.csv")) else []
     wall = (" Wall time of its `--run` step: %d runs in %.1f min (--threads %s)." % (
@@ -438,7 +445,8 @@ def velocity_state_lines():
             "`config/tracking/variants/constant_velocity.yaml`, model and parameters in "
             "`docs/fidelity/tracking_planner.md`) against the default running-average velocity, default acoustics, "
             "the same %d seeds (%s..%s), `data/velocity_state/<model>/` (`make_tracking_results.py --run --only "
-            "velocity_state --seeds %d`).%s RMSE [m], mean ± 95 %% interval; verdict: \"<model> better\" only when "
+            "velocity_state --seeds %d`).%s RMSE [m], mean ± 95 %% interval; *final error*: mean over the seeds of the "
+            "error at the end of the mission [m]; verdict: \"<model> better\" only when "
             "the intervals are disjoint, \"untestable\" below 30 fixes per run, else \"tie\". Counts: **%s**." % (
                 len(seeds), seeds[0], seeds[-1], len(seeds), wall, counts_text(count)), ""] + L + [""]
 

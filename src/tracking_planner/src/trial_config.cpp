@@ -164,8 +164,8 @@ void applyTracker(const YAML::Node& n, TrackerConfig& c, const std::string& w) {
     checkKeys(f, wf,
               {"num_particles", "init_sigma_m", "position_diffusion_m_per_sqrt_s", "velocity_sigma_mps",
                "unknown_velocity_sigma_mps", "velocity_window_s", "min_velocity_baseline_s", "max_speed_mps",
-               "resample_ess_fraction", "outlier_probability", "outlier_extent_m", "motion_model",
-               "cv_accel_psd_m2_s3", "cv_initial_velocity_sigma_mps"});
+               "resample_ess_fraction", "outlier_probability", "outlier_extent_m", "motion_model", "cv_accel_psd_m2_s3",
+               "cv_initial_velocity_sigma_mps"});
     get(f, "num_particles", p.num_particles, wf);
     get(f, "init_sigma_m", p.init_sigma_m, wf);
     get(f, "position_diffusion_m_per_sqrt_s", p.position_diffusion_m_per_sqrt_s, wf);

@@ -32,8 +32,8 @@ ParticleFilterConfig config(MotionModel m) {
 /** Errors of the estimate, sampled each second between the fixes (the prediction the planner
  *  uses), for a 4 kn target heading 9 deg that turns by `turn_deg` at t = 1000 s. */
 struct TrackErrors {
-  double along_bias_m = 0.0;  ///< mean along-track error (truth - estimate) on 400 <= t < 1000 [m]
-  double peak_after_turn_m = 0.0;  ///< max |error| on 1000 <= t < 1400 [m]
+  double along_bias_m = 0.0;        ///< mean along-track error (truth - estimate) on 400 <= t < 1000 [m]
+  double peak_after_turn_m = 0.0;   ///< max |error| on 1000 <= t < 1400 [m]
   double along_after_turn_m = 0.0;  ///< mean along-track error on 1000 <= t < 1200 [m]
 };
 
@@ -113,7 +113,8 @@ TEST(ParticleFilterConstantVelocity, FollowsA34DegreeTurnWithLessError) {
   // window, the per-particle velocities turn within a few fixes.
   const TrackErrors ra = meanOverSeeds(MotionModel::kRunningAverage, -34.0);
   const TrackErrors cv = meanOverSeeds(MotionModel::kConstantVelocity, -34.0);
-  EXPECT_LT(cv.peak_after_turn_m, 0.95 * ra.peak_after_turn_m) << cv.peak_after_turn_m << " vs " << ra.peak_after_turn_m;
+  EXPECT_LT(cv.peak_after_turn_m, 0.95 * ra.peak_after_turn_m)
+      << cv.peak_after_turn_m << " vs " << ra.peak_after_turn_m;
   EXPECT_LT(cv.along_after_turn_m, 0.7 * ra.along_after_turn_m)
       << cv.along_after_turn_m << " vs " << ra.along_after_turn_m;
   EXPECT_GT(ra.along_after_turn_m, 0.5);  // the turn does make the running average lag

@@ -231,10 +231,10 @@ class ParticleFilter {
 
   ParticleFilterConfig config_;
   std::mt19937_64 rng_;
-  Eigen::ArrayXd x_, y_;         ///< particle positions [m]
-  Eigen::ArrayXd w_;             ///< normalised weights
-  Eigen::ArrayXd ll_;            ///< per-update log-likelihood buffer
-  Eigen::ArrayXd nx_, ny_;       ///< per-update normal draws; also the resampling scratch
+  Eigen::ArrayXd x_, y_;    ///< particle positions [m]
+  Eigen::ArrayXd w_;        ///< normalised weights
+  Eigen::ArrayXd ll_;       ///< per-update log-likelihood buffer
+  Eigen::ArrayXd nx_, ny_;  ///< per-update normal draws; also the resampling scratch
   /** constant_velocity: particle velocities [m/s] and their draw / resampling scratch (size
    *  num_particles; empty for running_average). */
   Eigen::ArrayXd vx_, vy_, nvx_, nvy_;
