@@ -61,7 +61,8 @@ VARIANT_JOBS = {
     # per-particle velocity state: the default (running_average) and the variant on the same seeds
     "velocity_state": ([1, 7, 8, 9, 21, 26, 27, 28], "uuv,uuv-ranges",
                        {"running_average": "trials.yaml",
-                        "constant_velocity": os.path.join("variants", "constant_velocity.yaml")}),
+                        "constant_velocity": os.path.join("variants", "constant_velocity.yaml"),
+                        "constant_velocity_bound_q": os.path.join("variants", "constant_velocity_bound_q.yaml")}),
 }
 FIG_DECIMATE_S = 10  # figure runs are committed at one row per 10 s
 LOSS_S = 2000.0  # fault trial 38: UUV 3 lost at t = 2000 s (config/tracking/trials.yaml)
@@ -393,29 +394,28 @@ def ci(xs):
     return "%.2f ± %.2f" % (statistics.mean(xs), t * statistics.stdev(xs) / len(xs) ** 0.5)
 
 
-def velocity_state_lines():
-    """Section: constant_velocity vs running_average (data/velocity_state/<model>/stats.csv)."""
-    d = os.path.join(DATA, "velocity_state")
-    models = ("running_average", "constant_velocity")
-    if not all(os.path.isfile(os.path.join(d, m, "stats.csv")) for m in models):
-        return []
-    st = {m: {(int(r["trial"]), r["solution"]): r for r in read_csv(os.path.join(d, m, "stats.csv"))} for m in models}
-    runs = {m: read_csv(os.path.join(d, m, "summary.csv")) for m in models}
-    seeds = sorted({int(r["seed"]) for r in runs[models[1]]})
+VELOCITY_MODELS = {
+    "constant_velocity": "q = 2e-3 m^2/s^3, from the turns of T2/T3 (`variants/constant_velocity.yaml`)",
+    "constant_velocity_bound_q": "q = 1e-4 m^2/s^3, the motion model the PCRLB assumes "
+                                 "(`variants/constant_velocity_bound_q.yaml`)",
+}
 
+
+def velocity_table(st, runs, base, other):
+    """One comparison of the velocity-state section: rows per trial and solution, verdict counts."""
     def final(m, t, s):  # mean error at the end of the mission [m]
         x = [fnum(r["final_error_m"]) for r in runs[m] if int(r["trial"]) == t and r["solution"] == s]
         return sum(x) / len(x) if x else float("nan")
 
     trials, sols, _ = VARIANT_JOBS["velocity_state"]
     meta = trial_meta()
-    L = ["| trial | conf. | traj. | target (kn) | solution | running-average RMSE ± 95 % | fixes/run | RMSE/PCRLB | "
-         "final error | constant-velocity RMSE ± 95 % | fixes/run | RMSE/PCRLB | final error | verdict |",
+    L = ["| trial | conf. | traj. | target (kn) | solution | %s RMSE ± 95 %% | fixes/run | RMSE/PCRLB | "
+         "final error | %s RMSE ± 95 %% | fixes/run | RMSE/PCRLB | final error | verdict |" % (base, other),
          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    count = {"constant_velocity better": 0, "running_average better": 0, "tie": 0, "untestable": 0}
+    count = {other + " better": 0, base + " better": 0, "tie": 0, "untestable": 0}
     for t in trials:
         for s in sols.split(","):
-            a, b = st[models[0]].get((t, s)), st[models[1]].get((t, s))
+            a, b = st[base].get((t, s)), st[other].get((t, s))
             if not (a and b):
                 continue
             lo = lambda r: fnum(r["rmse_mean_m"]) - fnum(r["rmse_ci95_m"])  # noqa: E731
@@ -423,32 +423,50 @@ def velocity_state_lines():
             if min(fnum(a["fixes_per_run"]), fnum(b["fixes_per_run"])) < 30:
                 v = "untestable"
             elif hi(b) < lo(a):
-                v = "constant_velocity better"
+                v = other + " better"
             elif hi(a) < lo(b):
-                v = "running_average better"
+                v = base + " better"
             else:
                 v = "tie"
             count[v] += 1
             m = meta[t]
             L.append("| %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 t, m["config"], m["traj"], m["kn"], s, cell(a), f1(fnum(a["fixes_per_run"]), 0),
-                f1(fnum(a["rmse_over_pcrlb"]), 2), f1(final(models[0], t, s), 0), cell(b),
-                f1(fnum(b["fixes_per_run"]), 0), f1(fnum(b["rmse_over_pcrlb"]), 2), f1(final(models[1], t, s), 0), v))
+                f1(fnum(a["rmse_over_pcrlb"]), 2), f1(final(base, t, s), 0), cell(b),
+                f1(fnum(b["fixes_per_run"]), 0), f1(fnum(b["rmse_over_pcrlb"]), 2), f1(final(other, t, s), 0), v))
+    return L, count
+
+
+def velocity_state_lines():
+    """Section: each constant-velocity setting vs running_average (data/velocity_state/<model>/)."""
+    d = os.path.join(DATA, "velocity_state")
+    base = "running_average"
+    models = [base] + [m for m in VELOCITY_MODELS if os.path.isfile(os.path.join(d, m, "stats.csv"))]
+    if not os.path.isfile(os.path.join(d, base, "stats.csv")) or len(models) < 2:
+        return []
+    st = {m: {(int(r["trial"]), r["solution"]): r for r in read_csv(os.path.join(d, m, "stats.csv"))} for m in models}
+    runs = {m: read_csv(os.path.join(d, m, "summary.csv")) for m in models}
+    seeds = sorted({int(r["seed"]) for r in runs[base]})
     timing = [r for r in read_csv(os.path.join(DATA, "timing.csv")) if r["job"].startswith("velocity_state_")] \
         if os.path.exists(os.path.join(DATA, "timing.csv")) else []
     wall = (" Wall time of its `--run` step: %d runs in %.1f min (--threads %s)." % (
         sum(int(r["runs"]) for r in timing), sum(float(r["wall_s"]) for r in timing) / 60.0, timing[0]["threads"])
             if timing else "")
-    return ["## Per-particle velocity state (variant)", "",
-            "Beyond the thesis: the particle filter's `motion_model: constant_velocity` (each particle carries "
-            "(x, y, vx, vy), nearly-constant-velocity model; v-hat is the weighted particle velocity; "
-            "`config/tracking/variants/constant_velocity.yaml`, model and parameters in "
-            "`docs/fidelity/tracking_planner.md`) against the default running-average velocity, default acoustics, "
-            "the same %d seeds (%s..%s), `data/velocity_state/<model>/` (`make_tracking_results.py --run --only "
-            "velocity_state --seeds %d`).%s RMSE [m], mean ± 95 %% interval; *final error*: mean over the seeds of the "
-            "error at the end of the mission [m]; verdict: \"<model> better\" only when "
-            "the intervals are disjoint, \"untestable\" below 30 fixes per run, else \"tie\". Counts: **%s**." % (
-                len(seeds), seeds[0], seeds[-1], len(seeds), wall, counts_text(count)), ""] + L + [""]
+    out = ["## Per-particle velocity state (variant)", "",
+           "Beyond the thesis: the particle filter's `motion_model: constant_velocity` (each particle carries "
+           "(x, y, vx, vy), nearly-constant-velocity model; v-hat is the weighted particle velocity; model and "
+           "parameters in `docs/fidelity/tracking_planner.md`) against the default running-average velocity, "
+           "default acoustics, the same %d seeds (%s..%s), `data/velocity_state/<model>/` (`make_tracking_results.py "
+           "--run --only velocity_state --seeds %d`).%s Its one open parameter, the acceleration spectral density q, "
+           "at two values: %s. RMSE [m], mean ± 95 %% interval; *final error*: mean over the seeds of the "
+           "error at the end of the mission [m]; verdict: \"<model> better\" only when "
+           "the intervals are disjoint, \"untestable\" below 30 fixes per run, else \"tie\"." % (
+               len(seeds), seeds[0], seeds[-1], len(seeds), wall,
+               "; ".join("`%s`: %s" % (m, VELOCITY_MODELS[m]) for m in models[1:])), ""]
+    for m in models[1:]:
+        L, count = velocity_table(st, runs, base, m)
+        out += ["### %s vs %s" % (m, base), "", "Counts: **%s**." % counts_text(count), ""] + L + [""]
+    return out
 
 
 def fault_lines():
