@@ -43,7 +43,6 @@ add_library(${PROJECT_NAME}_core
   src/detection_model.cpp
   src/floating_target.cpp
   src/footprint.cpp
-  src/lookup_table.cpp
   src/param_source.cpp
   src/survey_range_channel.cpp
   src/target_renderer.cpp
@@ -128,7 +127,6 @@ if(CATKIN_ENABLE_TESTING)
     test/test_config.cpp
     test/test_dead_reckoning.cpp
     test/test_kinematics.cpp
-    test/test_lookup_table.cpp
     test/test_survey_world.cpp
     test/test_target.cpp
     test/test_world.cpp

@@ -62,30 +62,41 @@ int LookaheadConfig::cellsPerEdge() const {
   return std::max(1, static_cast<int>(std::lround(map_size_m / cell_size_m)));
 }
 
-namespace {
-
-vehicle_sims::LookupTable1D tabulatePayout(const PayoutFunction& payout, double prior, double min_snr_db,
-                                           double max_snr_db, double step_db) {
-  require(static_cast<bool>(payout), "SnrPayoutTable: empty payout function");
-  require(std::isfinite(prior) && prior > 0.0 && prior < 1.0, "SnrPayoutTable: prior must be in (0, 1)");
-  return vehicle_sims::LookupTable1D::tabulate(
-      min_snr_db, max_snr_db, step_db,
-      [&](double db) {
-        const double v = payout(std::pow(10.0, db / 10.0), prior);
-        require(std::isfinite(v),
-                "SnrPayoutTable: payout function returned a non-finite value at SNR " + std::to_string(db) + " dB");
-        return std::max(0.0, v);
-      },
-      "SnrPayoutTable");
-}
-
-}  // namespace
-
 SnrPayoutTable::SnrPayoutTable(const PayoutFunction& payout, double prior, double min_snr_db, double max_snr_db,
                                double step_db)
-    : table_(tabulatePayout(payout, prior, min_snr_db, max_snr_db, step_db)) {}
+    : min_db_(min_snr_db), step_db_(step_db) {
+  require(static_cast<bool>(payout), "SnrPayoutTable: empty payout function");
+  require(std::isfinite(prior) && prior > 0.0 && prior < 1.0, "SnrPayoutTable: prior must be in (0, 1)");
+  require(std::isfinite(min_snr_db) && std::isfinite(max_snr_db) && max_snr_db > min_snr_db,
+          "SnrPayoutTable: max_snr_db must be > min_snr_db");
+  require(std::isfinite(step_db) && step_db > 0.0, "SnrPayoutTable: step_db must be > 0");
+  const auto n = static_cast<std::size_t>(std::ceil((max_snr_db - min_snr_db) / step_db)) + 1;
+  values_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double db = min_db_ + step_db_ * static_cast<double>(i);
+    const double v = payout(std::pow(10.0, db / 10.0), prior);
+    require(std::isfinite(v),
+            "SnrPayoutTable: payout function returned a non-finite value at SNR " + std::to_string(db) + " dB");
+    values_[i] = std::max(0.0, v);
+  }
+}
 
-double SnrPayoutTable::operator()(double snr_db) const { return std::isnan(snr_db) ? 0.0 : table_(snr_db); }
+double SnrPayoutTable::operator()(double snr_db) const {
+  if (std::isnan(snr_db)) {
+    return 0.0;
+  }
+  const double u = (snr_db - min_db_) / step_db_;
+  if (u <= 0.0) {
+    return values_.front();
+  }
+  const double last = static_cast<double>(values_.size() - 1);
+  if (u >= last) {
+    return values_.back();
+  }
+  const auto i = static_cast<std::size_t>(u);
+  const double f = u - static_cast<double>(i);
+  return values_[i] + f * (values_[i + 1] - values_[i]);
+}
 
 std::vector<LookaheadLevel> predictConstantVelocity(const Eigen::Vector2d& position_m, double speed_mps,
                                                     double heading_rad, double time_s, double ts_s, int num_levels) {

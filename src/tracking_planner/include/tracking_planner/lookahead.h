@@ -20,8 +20,6 @@
 #include <optional>
 #include <vector>
 
-#include "vehicle_sims/lookup_table.h"
-
 namespace tracking_planner {
 
 /**
@@ -144,8 +142,8 @@ struct LookaheadConfig {
 };
 
 /**
- * payout(SNR) tabulated on a uniform dB grid for one prior (vehicle_sims::LookupTable1D: linearly
- * interpolated, the end values beyond the table range). Built once because Eq. 4.24/4.30
+ * payout(SNR) tabulated on a uniform dB grid for one prior, linearly interpolated; values
+ * beyond the table range are clamped to the end values. Built once because Eq. 4.24/4.30
  * involves an optimisation over P_F per evaluation.
  */
 class SnrPayoutTable {
@@ -154,11 +152,13 @@ class SnrPayoutTable {
   SnrPayoutTable(const PayoutFunction& payout, double prior, double min_snr_db, double max_snr_db, double step_db);
   /** Interpolated payout [bits] at @p snr_db [dB]. NaN input yields 0. */
   double operator()(double snr_db) const;
-  double minSnrDb() const { return table_.minX(); }
-  double maxSnrDb() const { return table_.maxX(); }
+  double minSnrDb() const { return min_db_; }
+  double maxSnrDb() const { return min_db_ + step_db_ * static_cast<double>(values_.size() - 1); }
 
  private:
-  vehicle_sims::LookupTable1D table_;
+  double min_db_;
+  double step_db_;
+  std::vector<double> values_;
 };
 
 /**

@@ -13,9 +13,7 @@
  */
 
 #include <memory>
-#include <utility>
-
-#include "vehicle_sims/lookup_table.h"
+#include <vector>
 
 namespace vehicle_sims {
 
@@ -34,21 +32,20 @@ class DetectionModel {
 };
 
 /**
- * Wraps another model in lookup tables (LookupTable1D, one for P_D and one for P_F) over
- * [min_db, max_db] with step `step_db` (linear interpolation; the end values outside), because the information-optimal
- * operating point is a 1-D optimisation per call and the channel/planner evaluate it many times.
+ * Wraps another model in a lookup table over [min_db, max_db] with step `step_db`
+ * (linear interpolation; clamped outside), because the information-optimal operating point
+ * is a 1-D optimisation per call and the channel/planner evaluate it many times.
  */
 class TabulatedDetectionModel : public DetectionModel {
  public:
-  /** @throws std::invalid_argument if min_db >= max_db, step_db <= 0 or inner is null.
-   *  operatingPoint() throws on a NaN SNR. */
+  /** @throws std::invalid_argument if min_db >= max_db, step_db <= 0 or inner is null. */
   TabulatedDetectionModel(const std::shared_ptr<const DetectionModel>& inner, double min_db = -40.0,
                           double max_db = 80.0, double step_db = 0.1);
   DetectionOperatingPoint operatingPoint(double snr_db) const override;
 
  private:
-  explicit TabulatedDetectionModel(std::pair<LookupTable1D, LookupTable1D> tables);
-  LookupTable1D p_d_, p_f_;
+  double min_db_, max_db_, step_db_;
+  std::vector<DetectionOperatingPoint> table_;
 };
 
 }  // namespace vehicle_sims
