@@ -44,9 +44,15 @@ JOBS = {
     "literal_main": ("literal", "lbl,uuv", False),
     "default_ranges": ("default", "lbl-ranges,uuv-ranges", False),
     "literal_ranges": ("literal", "lbl-ranges,uuv-ranges", False),
+    "default_ranges_running_average": ("default", "lbl-ranges,uuv-ranges", False),
+    "literal_ranges_running_average": ("literal", "lbl-ranges,uuv-ranges", False),
     "figures": ("default", "lbl,uuv", True),
     "figures_literal": ("literal", "lbl,uuv", True),
 }
+# extra tracking_trials arguments of a job: the range-likelihood solutions with the thesis's
+# running-average velocity instead of their default per-particle velocity state
+JOB_ARGS = {j: ["--ranges-motion-model", "running_average"]
+            for j in ("default_ranges_running_average", "literal_ranges_running_average")}
 # manoeuvre variants (trials 7-9, UUV): name -> trials file under config/tracking/variants/
 MANOEUVRE_TRIALS = [7, 8, 9]
 MANOEUVRE = {
@@ -58,8 +64,10 @@ MANOEUVRE = {
 # trials file under config/tracking/). `--run --only <job>` reruns a job.
 VARIANT_JOBS = {
     "manoeuvre": (MANOEUVRE_TRIALS, "uuv", {v: os.path.join("variants", f) for v, f in MANOEUVRE.items()}),
-    # per-particle velocity state: the default (running_average) and the variant on the same seeds
-    "velocity_state": ([1, 7, 8, 9, 21, 26, 27, 28], "uuv,uuv-ranges",
+    # per-particle velocity state for the thesis's trilateration tracker: the default
+    # (running_average) and the variant on the same seeds (the range-likelihood solutions carry
+    # the velocity state by default; their running-average matrix is the *_ranges_running_average job)
+    "velocity_state": ([1, 7, 8, 9, 21, 26, 27, 28], "uuv",
                        {"running_average": "trials.yaml",
                         "constant_velocity": os.path.join("variants", "constant_velocity.yaml"),
                         "constant_velocity_bound_q": os.path.join("variants", "constant_velocity_bound_q.yaml")}),
@@ -102,6 +110,7 @@ def run_matrix(a):
             continue
         argv = [a.bin, "--solution", sols, "--threads", str(a.threads), "--no-progress",
                 "--trials-file", os.path.join(CONFIG, READINGS[reading]), "--out", os.path.join(a.work, job)]
+        argv += JOB_ARGS.get(job, [])
         if runs:
             argv += ["--trial", ",".join(str(t) for t in FIG_TRIALS), "--seeds", "1"]
             n = len(FIG_TRIALS) * len(sols.split(","))
@@ -281,6 +290,47 @@ def ranges_table(job, main):
             t, cell(u), f1(fnum(u["fixes_per_run"]), 0), f1(ratio, 2), cell(b), f1(fnum(b["fixes_per_run"]), 0),
             f1(fnum(b["rmse_over_pcrlb"]), 2), v["verdict"], cell(tri) if tri else "n/a"))
     return L, good, total
+
+
+def ranges_motion_lines(reading, cv, ra):
+    """The range-likelihood matrix with the running-average velocity beside the default
+    per-particle velocity state: counts, and uuv-ranges per trial with an interval verdict."""
+    if not (cv and ra):
+        return []
+    c_ra = counts(ra, "uuv-ranges_vs_lbl-ranges", "UUV-ranges", "LBL-ranges")
+    _, good, total = ranges_table(ra, None)
+    L = ["| trial | uuv-ranges, velocity state: RMSE ± 95 % | RMSE/PCRLB | running average: RMSE ± 95 % | "
+         "RMSE/PCRLB | verdict | lbl-ranges, velocity state | running average |", "|---|---|---|---|---|---|---|---|"]
+    count = {"velocity state better": 0, "running average better": 0, "tie": 0, "untestable": 0}
+    for t in MATRIX_TRIALS:
+        a, b = cv["stats"].get((t, "uuv-ranges")), ra["stats"].get((t, "uuv-ranges"))
+        la, lb = cv["stats"].get((t, "lbl-ranges")), ra["stats"].get((t, "lbl-ranges"))
+        if not (a and b):
+            continue
+        lo = lambda r: fnum(r["rmse_mean_m"]) - fnum(r["rmse_ci95_m"])  # noqa: E731
+        hi = lambda r: fnum(r["rmse_mean_m"]) + fnum(r["rmse_ci95_m"])  # noqa: E731
+        if min(fnum(a["fixes_per_run"]), fnum(b["fixes_per_run"])) < 30:
+            v = "untestable"
+        elif hi(a) < lo(b):
+            v = "velocity state better"
+        elif hi(b) < lo(a):
+            v = "running average better"
+        else:
+            v = "tie"
+        count[v] += 1
+        L.append("| %d | %s | %s | %s | %s | %s | %s | %s |" % (
+            t, cell(a), f1(fnum(a["rmse_over_pcrlb"]), 2), cell(b), f1(fnum(b["rmse_over_pcrlb"]), 2), v,
+            cell(la) if la else "n/a", cell(lb) if lb else "n/a"))
+    return ["#### The same with the running-average velocity (%s reading)" % reading, "",
+            "The range-likelihood solutions move their particles with a per-particle velocity state whose "
+            "acceleration spectral density is the PCRLB's own (q = `pcrlb.accel_psd_m2_s3`; `tracking_trials "
+            "--ranges-motion-model`, default `constant_velocity`), so that RMSE/PCRLB compares the filter with the "
+            "bound of its own motion model. With the thesis's running-average velocity instead "
+            "(`--ranges-motion-model running_average`, data `%s_ranges_running_average/`): verdict counts **%s**; "
+            "RMSE/PCRLB <= 1.5 in %d of the %d trials where uuv-ranges averages >= 30 fixes per run. Per trial, "
+            "uuv-ranges with each motion model (verdict: \"better\" only when the 95 %% intervals are disjoint; "
+            "counts: **%s**), and lbl-ranges with each:" % (reading, counts_text(c_ra), good, total,
+                                                            counts_text(count)), ""] + L + [""]
 
 
 def snr_table():
@@ -629,7 +679,8 @@ def write_page():
             L2, good, total = ranges_table(rj, main)
             P += ["### Beyond the thesis: range-likelihood tracker (%s reading)" % reading, "",
                   "`uuv-ranges` = the UUV team with the range-likelihood tracker (`tracker.mode: ranges` with the "
-                  "detection model), against `lbl-ranges` (the beacons with the same tracker). RMSE/PCRLB = mean over "
+                  "detection model and a per-particle velocity state matched to the PCRLB's motion model), against "
+                  "`lbl-ranges` (the beacons with the same tracker). RMSE/PCRLB = mean over "
                   "seeds of the run's RMSE over its PCRLB-RMSE. The bound starts from the 300 m prior while the tracker's prior "
                   "is centred on the target's true entry point, so early in a run the estimate beats the bound and a ratio "
                   "below 1 is possible; read the ratio as an order of magnitude. Verdict counts (36 mobile trials): **%s**. "
@@ -637,6 +688,7 @@ def write_page():
                   (counts_text(c2), good, total), ""]
             P += L2
             P.append("")
+            P += ranges_motion_lines(reading, rj, jobs.get("%s_ranges_running_average" % reading))
             readme_rows[-1] = readme_rows[-1] + (c2, good, total)
     fig_lines = []
     for job, tag in (("figures", "default"), ("figures_literal", "literal")):

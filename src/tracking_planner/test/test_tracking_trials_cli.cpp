@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -107,6 +108,47 @@ TEST_F(Cli, ResultsDoNotDependOnThreadCount) {
   EXPECT_EQ(std::count(v.begin(), v.end(), '\n'), 1 + 4);
   EXPECT_EQ(s.find("nan"), std::string::npos);
   EXPECT_EQ(s.find("inf"), std::string::npos);
+}
+
+// The range-likelihood solutions take their filter motion from --ranges-motion-model; the
+// thesis's trilateration solutions never do.
+TEST_F(Cli, RangesMotionModelChangesOnlyTheRangeSolutions) {
+  auto runWith = [&](const std::string& name, const std::vector<std::string>& extra) {
+    std::vector<std::string> a = {"--trial",
+                                  "1",
+                                  "--solution",
+                                  "uuv,uuv-ranges",
+                                  "--seeds",
+                                  "1",
+                                  "--no-progress",
+                                  "--trials-file",
+                                  (dir_ / "short.yaml").string(),
+                                  "--no-runs",
+                                  "--out",
+                                  (dir_ / name).string()};
+    a.insert(a.end(), extra.begin(), extra.end());
+    const Result r = run(a);
+    EXPECT_EQ(r.code, 0) << r.err;
+    std::map<std::string, std::string> rows;  // solution -> the row's figures
+    std::istringstream in(slurp(dir_ / name / "summary.csv"));
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      const auto c1 = line.find(','), c2 = line.find(',', c1 + 1);
+      rows[line.substr(c1 + 1, c2 - c1 - 1)] = line;
+    }
+    return rows;
+  };
+  const auto cv = runWith("cv", {});
+  const auto cv2 = runWith("cv2", {"--ranges-motion-model", "constant_velocity"});
+  const auto ra = runWith("ra", {"--ranges-motion-model", "running_average"});
+  ASSERT_EQ(cv.size(), 2U);
+  ASSERT_EQ(ra.size(), 2U);
+  EXPECT_EQ(cv, cv2);                     // constant_velocity is the default
+  EXPECT_EQ(cv.at("uuv"), ra.at("uuv"));  // trilateration: the thesis's velocity either way
+  EXPECT_NE(cv.at("uuv-ranges"), ra.at("uuv-ranges"));
+  expectRejected({"--trial", "1", "--ranges-motion-model", "cv", "--trials-file", (dir_ / "short.yaml").string()},
+                 "--ranges-motion-model", 2);
 }
 
 TEST_F(Cli, NumbersParseStrictly) {

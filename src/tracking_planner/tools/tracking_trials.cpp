@@ -50,11 +50,17 @@ const std::vector<SolutionSpec>& knownSolutions() {
   return k;
 }
 
-TrackingMissionConfig configFor(const TrialSpec& t, const SolutionSpec& s) {
+/** A trial resolved for one solution. The range-likelihood solutions' filter moves its particles
+ *  with `ranges_model`; constant_velocity (the default of --ranges-motion-model) takes the
+ *  acceleration spectral density of the trial's PCRLB (pcrlb.accel_psd_m2_s3), so that
+ *  RMSE/PCRLB compares the filter with the bound of its own motion model. */
+TrackingMissionConfig configFor(const TrialSpec& t, const SolutionSpec& s, MotionModel ranges_model) {
   TrackingMissionConfig c = t.forSolution(s.base);
   if (s.ranges) {
     c.tracker.mode = MeasurementMode::kRangeLikelihood;
     c.tracker.use_sensor_model = true;
+    c.tracker.filter.motion_model = ranges_model;
+    if (ranges_model == MotionModel::kConstantVelocity) c.tracker.filter.cv_accel_psd_m2_s3 = c.pcrlb.accel_psd_m2_s3;
   }
   return c;
 }
@@ -84,6 +90,7 @@ struct Run {
   const TrialSpec* trial;
   const SolutionSpec* solution;
   std::uint64_t seed;
+  MotionModel ranges_model;  ///< the range-likelihood solutions' filter motion
 };
 
 struct RunResult {
@@ -98,7 +105,7 @@ struct RunResult {
 RunResult runOne(const Run& run, const std::shared_ptr<const DetectionModel>& det, bool keep_samples) {
   RunResult out;
   try {
-    const TrackingMissionConfig cfg = configFor(*run.trial, *run.solution);
+    const TrackingMissionConfig cfg = configFor(*run.trial, *run.solution, run.ranges_model);
     TrackingMission mission(cfg, run.seed, makePlanner(cfg.planner, cfg), det);
     mission.run();
     const MissionSummary s = mission.summary();
@@ -197,8 +204,9 @@ std::string verdict(const Cell& team, const Cell& beacons, const std::string& te
 const char* kUsage =
     "tracking_trials: run the thesis chapter-5 tracking trials in batch.\n"
     "Solutions: lbl (fixed beacons, trilateration; thesis), uuv (3-UUV team, trilateration;\n"
-    "thesis), lbl-ranges / uuv-ranges (the same teams with the range-likelihood tracker and\n"
-    "the detection model; beyond the thesis).\n"
+    "thesis), lbl-ranges / uuv-ranges (the same teams with the range-likelihood tracker, the\n"
+    "detection model and a per-particle velocity state matched to the PCRLB's motion model;\n"
+    "beyond the thesis).\n"
     "Writes DIR/summary.csv (one row per run), DIR/stats.csv (per trial and solution: mean\n"
     "RMSE with its 95 % Student-t interval, fixes per run, share of the mission's 1 s samples\n"
     "with error <= 100 m, mean RMSE/PCRLB), DIR/verdicts.csv (uuv vs lbl, uuv-ranges vs\n"
@@ -221,6 +229,7 @@ struct Options {
   std::string trials_file, out = "tracking_results";
   bool all = false, check_args = false, snr_table = false, detection_table = false;
   bool write_runs = true, show_progress = true;
+  MotionModel ranges_model = MotionModel::kConstantVelocity;
 };
 
 std::vector<const SolutionSpec*> parseSolutions(std::string s) {
@@ -243,11 +252,15 @@ bool parseOptions(int argc, char** argv, Options& o) {
   po::options_description desc("Options");
   std::vector<std::string> trial_opts;
   std::string solution = "lbl", seeds_s = "1", seed_base_s = "1", threads_s = "1", shard_s = "0/1";
+  std::string ranges_model = "constant_velocity";
   desc.add_options()("help,h", "this help")("trial", po::value<std::vector<std::string>>(&trial_opts),
                                             "trial id(s) K[,K2,..] (repeatable)")("all", "all trials of the file")(
       "solution", po::value<std::string>(&solution),
       "comma list of lbl | uuv | lbl-ranges | uuv-ranges, or both (= lbl,uuv), all (default lbl)")(
-      "seeds", po::value<std::string>(&seeds_s), "seeds per trial/solution, 1..10000 (default 1)")(
+      "ranges-motion-model", po::value<std::string>(&ranges_model),
+      "the filter motion of lbl-ranges / uuv-ranges: constant_velocity (default; q of the trial's "
+      "PCRLB) | running_average (the thesis's velocity estimate)")("seeds", po::value<std::string>(&seeds_s),
+                                                                   "seeds per trial/solution, 1..10000 (default 1)")(
       "seed-base", po::value<std::string>(&seed_base_s), "first seed, 0..2^63 (default 1)")(
       "threads", po::value<std::string>(&threads_s), "worker threads, 1..64 (default 1)")(
       "trials-file", po::value<std::string>(&o.trials_file),
@@ -278,6 +291,11 @@ bool parseOptions(int argc, char** argv, Options& o) {
     for (const auto& tok : cli::splitList("trial", t))
       o.ids.push_back(static_cast<int>(cli::parseCount("trial", tok, 0, 1000000)));
   o.sols = parseSolutions(solution);
+  try {
+    o.ranges_model = motionModelFromString(ranges_model);
+  } catch (const std::invalid_argument&) {
+    cli::bad("ranges-motion-model", ranges_model, "expected constant_velocity | running_average");
+  }
   if (o.trials_file.empty()) o.trials_file = defaultConfigDir() + "/trials.yaml";  // found at run time
   o.all = vm.count("all") > 0;
   o.check_args = vm.count("check-args") > 0;
@@ -313,7 +331,7 @@ DetectionCache resolveConfigs(const std::vector<const TrialSpec*>& trials, const
   DetectionCache cache;
   for (const auto* t : trials)
     for (const auto* s : o.sols) {
-      const TrackingMissionConfig c = configFor(*t, *s);
+      const TrackingMissionConfig c = configFor(*t, *s, o.ranges_model);
       try {
         c.validate();
         makePlanner(c.planner, c);
@@ -333,7 +351,7 @@ std::vector<Run> makeRuns(const std::vector<const TrialSpec*>& trials, const Opt
   for (const auto* t : trials)
     for (const auto* s : o.sols)
       for (int k = 0; k < o.seeds; ++k, ++index)
-        if (static_cast<int>(index % o.shard_n) == o.shard_i) runs.push_back({t, s, o.seed_base + k});
+        if (static_cast<int>(index % o.shard_n) == o.shard_i) runs.push_back({t, s, o.seed_base + k, o.ranges_model});
   return runs;
 }
 
@@ -345,7 +363,7 @@ std::vector<RunResult> runAll(const std::vector<Run>& runs, const DetectionCache
   const auto t0 = std::chrono::steady_clock::now();
   auto worker = [&]() {
     for (std::size_t r; (r = next.fetch_add(1)) < runs.size();) {
-      const TrackingMissionConfig c = configFor(*runs[r].trial, *runs[r].solution);
+      const TrackingMissionConfig c = configFor(*runs[r].trial, *runs[r].solution, runs[r].ranges_model);
       results[r] = runOne(runs[r], cache.at({c.detection_dof, c.detection_prior}), o.write_runs);
       const std::size_t d = ++done;
       if (o.show_progress) {
