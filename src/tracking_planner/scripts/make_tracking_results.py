@@ -292,6 +292,20 @@ def ranges_table(job, main):
     return L, good, total
 
 
+def interval_verdict(a, b, name_a, name_b):
+    """"<name> better" when the 95 % intervals of two stats rows are disjoint, "untestable" when
+    either averages fewer than 30 fixes per run, else "tie" (the rule of tracking_trials)."""
+    lo = lambda r: fnum(r["rmse_mean_m"]) - fnum(r["rmse_ci95_m"])  # noqa: E731
+    hi = lambda r: fnum(r["rmse_mean_m"]) + fnum(r["rmse_ci95_m"])  # noqa: E731
+    if min(fnum(a["fixes_per_run"]), fnum(b["fixes_per_run"])) < 30:
+        return "untestable"
+    if hi(a) < lo(b):
+        return name_a + " better"
+    if hi(b) < lo(a):
+        return name_b + " better"
+    return "tie"
+
+
 def ranges_motion_lines(reading, cv, ra):
     """The range-likelihood matrix with the running-average velocity beside the default
     per-particle velocity state: counts, and uuv-ranges per trial with an interval verdict."""
@@ -307,16 +321,7 @@ def ranges_motion_lines(reading, cv, ra):
         la, lb = cv["stats"].get((t, "lbl-ranges")), ra["stats"].get((t, "lbl-ranges"))
         if not (a and b):
             continue
-        lo = lambda r: fnum(r["rmse_mean_m"]) - fnum(r["rmse_ci95_m"])  # noqa: E731
-        hi = lambda r: fnum(r["rmse_mean_m"]) + fnum(r["rmse_ci95_m"])  # noqa: E731
-        if min(fnum(a["fixes_per_run"]), fnum(b["fixes_per_run"])) < 30:
-            v = "untestable"
-        elif hi(a) < lo(b):
-            v = "velocity state better"
-        elif hi(b) < lo(a):
-            v = "running average better"
-        else:
-            v = "tie"
+        v = interval_verdict(a, b, "velocity state", "running average")
         count[v] += 1
         L.append("| %d | %s | %s | %s | %s | %s | %s | %s |" % (
             t, cell(a), f1(fnum(a["rmse_over_pcrlb"]), 2), cell(b), f1(fnum(b["rmse_over_pcrlb"]), 2), v,
@@ -468,16 +473,7 @@ def velocity_table(st, runs, base, other):
             a, b = st[base].get((t, s)), st[other].get((t, s))
             if not (a and b):
                 continue
-            lo = lambda r: fnum(r["rmse_mean_m"]) - fnum(r["rmse_ci95_m"])  # noqa: E731
-            hi = lambda r: fnum(r["rmse_mean_m"]) + fnum(r["rmse_ci95_m"])  # noqa: E731
-            if min(fnum(a["fixes_per_run"]), fnum(b["fixes_per_run"])) < 30:
-                v = "untestable"
-            elif hi(b) < lo(a):
-                v = other + " better"
-            elif hi(a) < lo(b):
-                v = base + " better"
-            else:
-                v = "tie"
+            v = interval_verdict(b, a, other, base)
             count[v] += 1
             m = meta[t]
             L.append("| %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
