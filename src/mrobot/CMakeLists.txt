@@ -47,7 +47,7 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenC
 
 # vehicle_sims' ROS-free core (its kinematic models) for the lockstep
 # harness: by target when built in the same workspace, else the installed libraries.
-# Its ROS glue (RosParamSource, the world's types <-> messages) for the ROS layer, likewise.
+# Its ROS glue (the parameter tree as YAML, the world's types <-> messages) for the ROS layer, likewise.
 if(TARGET vehicle_sims_core)
   set(VEHICLE_SIMS_CORE vehicle_sims_core)
   set(VEHICLE_SIMS_ROS vehicle_sims_ros)
@@ -100,7 +100,6 @@ add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 # src/ros/mission_factory.cpp.
 target_sources(${PROJECT_NAME}_ros PRIVATE
   src/ros/search_params.cpp
-  src/ros/param_tree.cpp
   src/ros/search_mission_ros.cpp
   src/ros/tracking_mission_ros.cpp)
 # bash: found by rosrun/roslaunch in the package folder; installed as a plain program

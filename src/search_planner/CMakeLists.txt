@@ -42,7 +42,14 @@ add_library(${PROJECT_NAME}_core
   src/study.cpp
 )
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${SP_WARN})
-target_link_libraries(${PROJECT_NAME}_core ${NLOPT_LIBRARIES} ${YAML_CPP_LIBRARIES} yaml-cpp Threads::Threads)
+# vehicle_sims_core (the one typed config-key reader, vehicle_sims/param_source.h) is ROS-free;
+# by target in one CMake project (scripts/build.sh), else the library vehicle_sims exports.
+if(TARGET vehicle_sims_core)
+  set(SP_VEHICLE_SIMS_CORE vehicle_sims_core)
+else()
+  set(SP_VEHICLE_SIMS_CORE ${vehicle_sims_LIBRARIES})
+endif()
+target_link_libraries(${PROJECT_NAME}_core ${SP_VEHICLE_SIMS_CORE} ${NLOPT_LIBRARIES} ${YAML_CPP_LIBRARIES} yaml-cpp Threads::Threads)
 
 # CLIs
 add_executable(payout_table tools/payout_table.cpp)

@@ -61,12 +61,12 @@ set_target_properties(${PROJECT_NAME}_core PROPERTIES POSITION_INDEPENDENT_CODE 
 
 
 # ROS glue (parameter loading, message conversion, the node classes). Exported for its public
-# headers include/vehicle_sims/ros/ (RosParamSource, the world's types <-> messages), which
+# headers include/vehicle_sims/ros/ (the parameter tree as YAML for the config loaders, the world's types <-> messages), which
 # mrobot's ROS layer shares; src/ros/*.h stay private.
 add_library(${PROJECT_NAME}_ros
   src/ros/conversions.cpp
   src/ros/param_loader.cpp
-  src/ros/ros_param_source.cpp
+  src/ros/param_tree.cpp
   src/ros/uav_camera_sim.cpp
   src/ros/vehicle_sim_ros.cpp
 )

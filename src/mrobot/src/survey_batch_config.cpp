@@ -13,7 +13,7 @@ BatchConfig loadBatchConfig(const std::string& dir, const std::string& target,
     throw std::invalid_argument("target: bad name '" + target + "'");
   const std::string tfile = dir + "/target_" + target + ".yaml";
   if (!fs::is_regular_file(tfile)) throw std::invalid_argument("target '" + target + "': no file " + tfile);
-  YamlParamSource p;
+  ParamSource p;
   const std::string mfile = dir + "/mission.yaml";
   if (!fs::is_regular_file(mfile)) throw std::invalid_argument("no mission file " + mfile);
   p.addFile(mfile);
@@ -40,7 +40,7 @@ BatchConfig loadBatchConfig(const std::string& dir, const std::string& target,
   if (env.empty() || env.find_first_of("/\\.") != std::string::npos)
     throw std::invalid_argument("environment.vehicle_set: bad name '" + env + "'");
   for (const char* v : {"uav", "usv", "uuv"}) {
-    YamlParamSource vp;
+    ParamSource vp;
     vp.addFile(dir + "/" + env + "_" + v + ".yaml");
     BatchVehicle bv = loadBatchVehicle(vp, v);
     if (vp.size() == 0) throw std::invalid_argument("vehicle file " + dir + "/" + env + "_" + v + ".yaml is empty");
@@ -56,28 +56,6 @@ BatchConfig loadBatchConfig(const std::string& dir, const std::string& target,
 }
 
 vehicle_sims::SurveyRangeChannelConfig loadRangeChannelConfig(const ParamSource& p, const SurveyMissionConfig& m) {
-  vehicle_sims::SurveyRangeChannelConfig c;
-  c.acoustic_range_m = m.cna.acoustic_range_m;
-  p.get("range_sigma_m", &c.range_sigma_m);
-  p.get("range_channel.model", &c.model);
-  p.get("range_channel.acoustic_range_m", &c.acoustic_range_m);
-  p.get("range_channel.range_sigma_m", &c.range_sigma_m);
-  p.get("range_channel.sound_speed_mps", &c.sound_speed_mps);
-  p.get("range_channel.modem_latency_s", &c.modem_latency_s);
-  p.get("range_channel.comm_snr_threshold_db", &c.comm_snr_threshold_db);
-  auto& a = c.acoustics;
-  p.get("range_channel.acoustics.frequency_khz", &a.frequency_khz);
-  p.get("range_channel.acoustics.power_w", &a.power_w);
-  p.get("range_channel.acoustics.temperature_c", &a.temperature_c);
-  p.get("range_channel.acoustics.salinity_ppt", &a.salinity_ppt);
-  p.get("range_channel.acoustics.ph", &a.ph);
-  p.get("range_channel.acoustics.depth_m", &a.depth_m);
-  p.get("range_channel.acoustics.noise_level_db", &a.noise_level_db);
-  std::string spreading = vehicle_sims::toString(a.spreading);
-  p.get("range_channel.acoustics.spreading", &spreading);
-  a.spreading = vehicle_sims::spreadingFromString(spreading);
-  p.get("range_channel.acoustics.transition_range_m", &a.transition_range_m);
-  c.validate();
-  return c;
+  return vehicle_sims::loadSurveyRangeChannelConfig(p, m.cna.acoustic_range_m);
 }
 }  // namespace mrobot

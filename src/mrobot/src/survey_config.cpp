@@ -9,14 +9,14 @@ namespace {
 Vec2 vec2(const ParamSource& p, const std::string& key, const Vec2& def) {
   std::vector<double> v;
   if (!p.get(key, &v)) return def;
-  if (v.size() != 2) throw std::invalid_argument("parameter " + key + " must be a list [x, y]");
+  if (v.size() != 2) vehicle_sims::configError(p.where(key), "expected a list [x, y], got " + std::to_string(v.size()) + " numbers");
   return Vec2(v[0], v[1]);
 }
 
 Vec3 vec3(const ParamSource& p, const std::string& key, const Vec3& def) {
   std::vector<double> v;
   if (!p.get(key, &v)) return def;
-  if (v.size() != 3) throw std::invalid_argument("parameter " + key + " must be a list [x, y, z]");
+  if (v.size() != 3) vehicle_sims::configError(p.where(key), "expected a list [x, y, z], got " + std::to_string(v.size()) + " numbers");
   return Vec3(v[0], v[1], v[2]);
 }
 
@@ -126,15 +126,15 @@ BatchVehicle loadBatchVehicle(const ParamSource& p, const std::string& type) {
   p.get(type + ".max_turn_rate_rad_s", &v.max_turn_rate_rad_s);
   p.get(type + ".dead_reckoning.drift_fraction", &v.drift_fraction);
   p.get(type + ".dead_reckoning.direction_walk_rad_per_sqrt_m", &v.direction_walk);
-  if (!v.start.allFinite() || !std::isfinite(v.yaw_rad))
-    throw std::invalid_argument("parameter " + type + ".initial_pose.{x,y,z,yaw} must be finite");
-  if (!(v.cruise_speed_mps > 0.0) || !std::isfinite(v.cruise_speed_mps))
-    throw std::invalid_argument("parameter " + type + ".cruise_speed_mps must be finite and > 0");
-  if (!(v.max_turn_rate_rad_s > 0.0) || !std::isfinite(v.max_turn_rate_rad_s))
-    throw std::invalid_argument("parameter " + type + ".max_turn_rate_rad_s must be finite and > 0");
-  if (!(v.drift_fraction >= 0.0) || !std::isfinite(v.drift_fraction) || !(v.direction_walk >= 0.0) ||
-      !std::isfinite(v.direction_walk))
-    throw std::invalid_argument("parameter " + type + ".dead_reckoning.* must be finite and >= 0");
+  // (the reader refuses NaN and inf: what is left to check are the signs)
+  if (!(v.cruise_speed_mps > 0.0))
+    vehicle_sims::configError(p.where(type + ".cruise_speed_mps"), "must be > 0");
+  if (!(v.max_turn_rate_rad_s > 0.0))
+    vehicle_sims::configError(p.where(type + ".max_turn_rate_rad_s"), "must be > 0");
+  if (!(v.drift_fraction >= 0.0))
+    vehicle_sims::configError(p.where(type + ".dead_reckoning.drift_fraction"), "must be >= 0");
+  if (!(v.direction_walk >= 0.0))
+    vehicle_sims::configError(p.where(type + ".dead_reckoning.direction_walk_rad_per_sqrt_m"), "must be >= 0");
   return v;
 }
 

@@ -172,7 +172,7 @@ TEST_F(MissionFixture, BadConfigRejectedWithNamedParameter) {
   c = cfg_;
   c.initial_survey_altitude_m = 1.0;
   EXPECT_THROW(SurveyMission{c}, std::invalid_argument);
-  YamlParamSource p;
+  ParamSource p;
   p.addString("uuv_boustrophedon: {swath_width_m: fast}");
   EXPECT_THROW(loadSurveyMissionConfig(p), std::invalid_argument);
   EXPECT_THROW(loadBatchConfig(MROBOT_CONFIG_DIR, "iceberg"), std::invalid_argument);
@@ -180,7 +180,7 @@ TEST_F(MissionFixture, BadConfigRejectedWithNamedParameter) {
   const BatchConfig tank = loadBatchConfig(MROBOT_CONFIG_DIR, "barge");
   EXPECT_NEAR(tank.mission.environment.datum_latitude_deg, 44.64, 0.01);
   EXPECT_NEAR(tank.mission.environment.datum_longitude_deg, -63.59, 0.01);
-  YamlParamSource bad;
+  ParamSource bad;
   bad.addString("environment: {datum: {latitude_deg: 123.0}}");
   try {
     SurveyMission m(loadSurveyMissionConfig(bad));

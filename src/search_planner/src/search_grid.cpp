@@ -1,6 +1,7 @@
 #include "search_planner/search_grid.h"
 
 #include "search_planner/roc.h"
+#include "vehicle_sims/param_source.h"
 #include "vehicle_sims/yaml_file.h"
 
 #include <yaml-cpp/yaml.h>
@@ -65,29 +66,17 @@ std::string yamlAt(const std::string& path, const YAML::Node& n) {
   return "env file " + path + ": row " + std::to_string(m.line + 1) + ", column " + std::to_string(m.column + 1);
 }
 
-template <typename T>
-void yamlKey(const std::string& path, const YAML::Node& root, const char* key, T& out) {
-  const YAML::Node n = root[key];
-  if (!n) return;
-  try {
-    if (!n.IsScalar()) throw std::invalid_argument("not a scalar");
-    out = n.as<T>();
-  } catch (const std::exception&) {
-    throw std::invalid_argument(yamlAt(path, n) + ": " + key + " has the wrong type (expected a number)");
-  }
-}
-
 double checkedSnr(double v, const std::string& at);
 
 std::vector<double> readYaml(const std::string& path, GridConfig& grid) {
   const YAML::Node root = vehicle_sims::loadYamlFile(path, "env file");
   if (!root || root.IsNull()) throw std::invalid_argument("env file " + path + ": empty");
   if (!root.IsMap()) throw std::invalid_argument(yamlAt(path, root) + ": top level must be a map");
-  yamlKey(path, root, "nx", grid.nx);
-  yamlKey(path, root, "ny", grid.ny);
-  yamlKey(path, root, "cell_size_m", grid.cell_size_m);
-  yamlKey(path, root, "origin_x_m", grid.origin_x_m);
-  yamlKey(path, root, "origin_y_m", grid.origin_y_m);
+  vehicle_sims::readKey(root, "nx", grid.nx, "env file " + path);
+  vehicle_sims::readKey(root, "ny", grid.ny, "env file " + path);
+  vehicle_sims::readKey(root, "cell_size_m", grid.cell_size_m, "env file " + path);
+  vehicle_sims::readKey(root, "origin_x_m", grid.origin_x_m, "env file " + path);
+  vehicle_sims::readKey(root, "origin_y_m", grid.origin_y_m, "env file " + path);
   const YAML::Node list = root["snr"];
   if (!list || !list.IsSequence()) throw std::invalid_argument("env file " + path + ": missing list 'snr'");
   std::vector<double> snr;
@@ -96,13 +85,7 @@ std::vector<double> readYaml(const std::string& path, GridConfig& grid) {
     const std::string cell = " (snr[" + std::to_string(k) + "], grid row " +
                              std::to_string(k / static_cast<std::size_t>(std::max(grid.nx, 1)) + 1) + ", column " +
                              std::to_string(k % static_cast<std::size_t>(std::max(grid.nx, 1)) + 1) + ")";
-    double x = 0.0;
-    try {
-      if (!v.IsScalar()) throw std::invalid_argument("not a scalar");
-      x = v.as<double>();
-    } catch (const std::exception&) {
-      throw std::invalid_argument(yamlAt(path, v) + cell + ": SNR has the wrong type (expected a number)");
-    }
+    const double x = vehicle_sims::valueAs<double>(v, "env file " + path + cell + ": SNR");
     snr.push_back(checkedSnr(x, yamlAt(path, v) + cell));
   }
   return snr;

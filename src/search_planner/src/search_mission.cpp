@@ -2,6 +2,7 @@
 
 #include "search_planner/information.h"
 #include "search_planner/roc.h"
+#include "vehicle_sims/param_source.h"
 #include "vehicle_sims/yaml_file.h"
 
 #include <yaml-cpp/yaml.h>
@@ -38,101 +39,83 @@ void validate(const MissionConfig& c) {
 }
 
 namespace {
-template <typename T>
-void readKey(const YAML::Node& node, const std::string& prefix, const std::string& key, T& out,
-             std::set<std::string>& known) {
-  known.insert(key);
-  if (!node[key]) return;
-  try {
-    out = node[key].as<T>();
-  } catch (const std::exception&) {
-    throw std::invalid_argument(prefix + key + ": malformed value");
+using vehicle_sims::checkKeys;
+using vehicle_sims::readKey;
+
+void readQLearning(const YAML::Node& q, QLearningConfig& c) {
+  const std::string w = "qlearning";
+  checkKeys(q, w,
+            {"alpha", "gamma", "epsilon", "reward_gain", "eight_connected", "min_episodes", "max_episodes", "patience",
+             "policy_patience", "random_starts", "tolerance", "max_steps_factor", "tie_tolerance", "consume_payouts",
+             "convergence"});
+  readKey(q, "alpha", c.alpha, w);
+  readKey(q, "gamma", c.gamma, w);
+  readKey(q, "epsilon", c.epsilon, w);
+  readKey(q, "reward_gain", c.reward_gain, w);
+  readKey(q, "eight_connected", c.eight_connected, w);
+  readKey(q, "min_episodes", c.min_episodes, w);
+  readKey(q, "max_episodes", c.max_episodes, w);
+  readKey(q, "patience", c.patience, w);
+  readKey(q, "policy_patience", c.policy_patience, w);
+  readKey(q, "random_starts", c.random_starts, w);
+  readKey(q, "tolerance", c.tolerance, w);
+  readKey(q, "max_steps_factor", c.max_steps_factor, w);
+  readKey(q, "tie_tolerance", c.tie_tolerance, w);
+  readKey(q, "consume_payouts", c.consume_payouts, w);
+  std::string convergence = toString(c.convergence);
+  if (readKey(q, "convergence", convergence, w)) {
+    try {
+      c.convergence = convergenceFromString(convergence);
+    } catch (const std::invalid_argument& e) {
+      vehicle_sims::configError(w, e.what());
+    }
   }
 }
 
-void rejectUnknown(const YAML::Node& node, const std::string& prefix, const std::set<std::string>& known) {
-  for (const auto& kv : node) {
-    const std::string k = kv.first.as<std::string>();
-    if (!known.count(k)) throw std::invalid_argument(prefix + k + ": unknown key");
-  }
-}
-
-// One flat table of key reads per YAML section, each section closed by its unknown-key check: long, not complex.
+// One flat table of key reads per YAML section, each section checked for unknown keys first: long, not complex.
 // NOLINTNEXTLINE(readability-function-size)
 MissionConfig overlay(const YAML::Node& root, const MissionConfig& base) {
   MissionConfig c = base;
   if (!root || root.IsNull()) return c;
-  if (!root.IsMap()) throw std::invalid_argument("search config: top level must be a map");
-  std::set<std::string> known;
-  readKey(root, "", "env", c.env, known);
-  readKey(root, "", "target_prior", c.target_prior, known);
-  readKey(root, "", "planner", c.planner, known);
-  readKey(root, "", "sweeps", c.sweeps, known);
-  readKey(root, "", "segments", c.segments, known);
-  readKey(root, "", "start_cell", c.start_cell, known);
-  readKey(root, "", "start_heading_rad", c.start_heading_rad, known);
-  known.insert("datum");
-  known.insert("grid");
-  known.insert("qlearning");
-  known.insert("energy");
-  known.insert("payout");
-  rejectUnknown(root, "", known);
+  if (!root.IsMap()) vehicle_sims::configError("", "top level: expected a map, got " + vehicle_sims::describeYaml(root));
+  checkKeys(root, "",
+            {"env", "target_prior", "planner", "sweeps", "segments", "start_cell", "start_heading_rad", "datum", "grid",
+             "qlearning", "energy", "payout"});
+  readKey(root, "env", c.env, "");
+  readKey(root, "target_prior", c.target_prior, "");
+  readKey(root, "planner", c.planner, "");
+  readKey(root, "sweeps", c.sweeps, "");
+  readKey(root, "segments", c.segments, "");
+  readKey(root, "start_cell", c.start_cell, "");
+  readKey(root, "start_heading_rad", c.start_heading_rad, "");
   if (const YAML::Node d = root["datum"]) {
-    std::set<std::string> k;
-    readKey(d, "datum.", "latitude_deg", c.datum.latitude_deg, k);
-    readKey(d, "datum.", "longitude_deg", c.datum.longitude_deg, k);
-    readKey(d, "datum.", "altitude_m", c.datum.altitude_m, k);
-    rejectUnknown(d, "datum.", k);
+    checkKeys(d, "datum", {"latitude_deg", "longitude_deg", "altitude_m"});
+    readKey(d, "latitude_deg", c.datum.latitude_deg, "datum");
+    readKey(d, "longitude_deg", c.datum.longitude_deg, "datum");
+    readKey(d, "altitude_m", c.datum.altitude_m, "datum");
   }
   if (const YAML::Node g = root["grid"]) {
-    std::set<std::string> k;
-    readKey(g, "grid.", "nx", c.grid.nx, k);
-    readKey(g, "grid.", "ny", c.grid.ny, k);
-    readKey(g, "grid.", "cell_size_m", c.grid.cell_size_m, k);
-    readKey(g, "grid.", "origin_x_m", c.grid.origin_x_m, k);
-    readKey(g, "grid.", "origin_y_m", c.grid.origin_y_m, k);
-    rejectUnknown(g, "grid.", k);
+    checkKeys(g, "grid", {"nx", "ny", "cell_size_m", "origin_x_m", "origin_y_m"});
+    readKey(g, "nx", c.grid.nx, "grid");
+    readKey(g, "ny", c.grid.ny, "grid");
+    readKey(g, "cell_size_m", c.grid.cell_size_m, "grid");
+    readKey(g, "origin_x_m", c.grid.origin_x_m, "grid");
+    readKey(g, "origin_y_m", c.grid.origin_y_m, "grid");
   }
-  if (const YAML::Node q = root["qlearning"]) {
-    std::set<std::string> k;
-    readKey(q, "qlearning.", "alpha", c.qlearning.alpha, k);
-    readKey(q, "qlearning.", "gamma", c.qlearning.gamma, k);
-    readKey(q, "qlearning.", "epsilon", c.qlearning.epsilon, k);
-    readKey(q, "qlearning.", "reward_gain", c.qlearning.reward_gain, k);
-    readKey(q, "qlearning.", "eight_connected", c.qlearning.eight_connected, k);
-    readKey(q, "qlearning.", "min_episodes", c.qlearning.min_episodes, k);
-    readKey(q, "qlearning.", "max_episodes", c.qlearning.max_episodes, k);
-    readKey(q, "qlearning.", "patience", c.qlearning.patience, k);
-    readKey(q, "qlearning.", "policy_patience", c.qlearning.policy_patience, k);
-    readKey(q, "qlearning.", "random_starts", c.qlearning.random_starts, k);
-    readKey(q, "qlearning.", "tolerance", c.qlearning.tolerance, k);
-    readKey(q, "qlearning.", "max_steps_factor", c.qlearning.max_steps_factor, k);
-    readKey(q, "qlearning.", "tie_tolerance", c.qlearning.tie_tolerance, k);
-    readKey(q, "qlearning.", "consume_payouts", c.qlearning.consume_payouts, k);
-    std::string convergence = toString(c.qlearning.convergence);
-    readKey(q, "qlearning.", "convergence", convergence, k);
-    try {
-      c.qlearning.convergence = convergenceFromString(convergence);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(std::string("qlearning.") + e.what());
-    }
-    rejectUnknown(q, "qlearning.", k);
-  }
+  if (const YAML::Node q = root["qlearning"]) readQLearning(q, c.qlearning);
   if (const YAML::Node e = root["energy"]) {
-    std::set<std::string> k;
-    readKey(e, "energy.", "turn_cost_m_per_rad", c.energy.turn_cost_m_per_rad, k);
-    readKey(e, "energy.", "speed_mps", c.energy.speed_mps, k);
-    readKey(e, "energy.", "turn_time_s_per_rad", c.energy.turn_time_s_per_rad, k);
-    rejectUnknown(e, "energy.", k);
+    checkKeys(e, "energy", {"turn_cost_m_per_rad", "speed_mps", "turn_time_s_per_rad"});
+    readKey(e, "turn_cost_m_per_rad", c.energy.turn_cost_m_per_rad, "energy");
+    readKey(e, "speed_mps", c.energy.speed_mps, "energy");
+    readKey(e, "turn_time_s_per_rad", c.energy.turn_time_s_per_rad, "energy");
   }
   if (const YAML::Node p = root["payout"]) {
-    std::set<std::string> k;
-    readKey(p, "payout.", "nu", c.payout.nu, k);
-    readKey(p, "payout.", "max_passes", c.payout.max_passes, k);
-    readKey(p, "payout.", "snr_max", c.payout.snr_max, k);
-    readKey(p, "payout.", "snr_step", c.payout.snr_step, k);
-    readKey(p, "payout.", "prior_nodes", c.payout.prior_nodes, k);
-    rejectUnknown(p, "payout.", k);
+    checkKeys(p, "payout", {"nu", "max_passes", "snr_max", "snr_step", "prior_nodes"});
+    readKey(p, "nu", c.payout.nu, "payout");
+    readKey(p, "max_passes", c.payout.max_passes, "payout");
+    readKey(p, "snr_max", c.payout.snr_max, "payout");
+    readKey(p, "snr_step", c.payout.snr_step, "payout");
+    readKey(p, "prior_nodes", c.payout.prior_nodes, "payout");
   }
   validate(c);
   return c;

@@ -12,6 +12,7 @@
 #include "tracking_planner/world_acoustics.h"
 #include "tracking_planner/trial_config.h"
 #include "vehicle_sims/angles.h"
+#include "vehicle_sims/param_source.h"
 
 namespace tracking_planner {
 namespace {
@@ -242,28 +243,20 @@ double toSection(double v, PlannerKey::Unit u) {
   return v;
 }
 
-template <typename T>
-T readKey(const YAML::Node& n, const std::string& where, const std::string& key) {
-  try {
-    return n.as<T>();
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(where + "." + key + ": bad value (" + e.what() + ")");
-  }
-}
-
 }  // namespace
 
 void applyPlannerSection(const YAML::Node& section, CollaborativeQLearningConfig& config, const std::string& where) {
   if (!section || section.IsNull()) return;
-  if (!section.IsMap()) throw std::invalid_argument(where + ": the planner section must be a map");
+  if (!section.IsMap()) vehicle_sims::configError(where, "expected a map, got " + vehicle_sims::describeYaml(section));
   std::vector<PlannerKey> keys = plannerKeys(config);
   for (const auto& kv : section) {
     const std::string k = kv.first.as<std::string>();
     const auto it = std::find_if(keys.begin(), keys.end(), [&k](const PlannerKey& p) { return k == p.key; });
-    if (it == keys.end()) throw std::invalid_argument(where + ": unknown key '" + where + "." + k + "'");
-    if (it->real != nullptr) *it->real = fromSection(readKey<double>(kv.second, where, k), it->unit);
-    if (it->integer != nullptr) *it->integer = readKey<int>(kv.second, where, k);
-    if (it->boolean != nullptr) *it->boolean = readKey<bool>(kv.second, where, k);
+    if (it == keys.end()) vehicle_sims::configError(where, "unknown key '" + k + "'");
+    const std::string at = vehicle_sims::keyPath(where, k);
+    if (it->real != nullptr) *it->real = fromSection(vehicle_sims::valueAs<double>(kv.second, at), it->unit);
+    if (it->integer != nullptr) *it->integer = vehicle_sims::valueAs<int>(kv.second, at);
+    if (it->boolean != nullptr) *it->boolean = vehicle_sims::valueAs<bool>(kv.second, at);
     if (k == "prior") config.prior_from_mission = false;
   }
 }

@@ -12,36 +12,20 @@
 #include <vector>
 
 #include "tracking_planner/planners.h"
+#include "vehicle_sims/param_source.h"
 #include "vehicle_sims/yaml_file.h"
 #include "vehicle_sims/angles.h"
 
 namespace tracking_planner {
 namespace {
 
-[[noreturn]] void fail(const std::string& where, const std::string& what) {
-  throw std::invalid_argument(where + ": " + what);
-}
-
-void checkKeys(const YAML::Node& n, const std::string& where, const std::set<std::string>& allowed) {
-  if (!n) return;
-  if (!n.IsMap()) fail(where, "expected a map");
-  for (const auto& kv : n) {
-    const std::string k = kv.first.as<std::string>();
-    if (!allowed.count(k)) fail(where, "unknown key '" + k + "'");
-  }
-}
+// The shared typed key reader (vehicle_sims/param_source.h), under this file's short names.
+[[noreturn]] void fail(const std::string& where, const std::string& what) { vehicle_sims::configError(where, what); }
+using vehicle_sims::checkKeys;
 
 template <typename T>
 void get(const YAML::Node& n, const char* key, T& out, const std::string& where) {
-  if (!n || !n[key]) return;
-  try {
-    out = n[key].as<T>();
-  } catch (const YAML::Exception& e) {
-    fail(where + "." + key, std::string("bad value (") + e.what() + ")");
-  }
-  if constexpr (std::is_floating_point_v<T>) {
-    if (!std::isfinite(out)) fail(where + "." + key, "must be a finite number");
-  }
+  vehicle_sims::readKey(n, key, out, where);
 }
 
 /** A finite number, or `none` for "not set" (NaN: the uncalibrated formula is used). */
@@ -55,15 +39,9 @@ void getOptional(const YAML::Node& n, const char* key, double& out, const std::s
 }
 
 Eigen::Vector2d vec2(const YAML::Node& n, const std::string& where) {
-  if (!n.IsSequence() || n.size() != 2) fail(where, "expected [x, y]");
-  Eigen::Vector2d v;
-  try {
-    v = Eigen::Vector2d(n[0].as<double>(), n[1].as<double>());
-  } catch (const YAML::Exception& e) {
-    fail(where, std::string("bad number (") + e.what() + ")");
-  }
-  if (!v.allFinite()) fail(where, "coordinates must be finite numbers");
-  return v;
+  if (!n.IsSequence() || n.size() != 2) fail(where, "expected [x, y], got " + vehicle_sims::describeYaml(n));
+  return Eigen::Vector2d(vehicle_sims::valueAs<double>(n[0], where + "[0]"),
+                         vehicle_sims::valueAs<double>(n[1], where + "[1]"));
 }
 
 void getVec2(const YAML::Node& n, const char* key, Eigen::Vector2d& out, const std::string& where) {
@@ -109,7 +87,7 @@ void applyAcoustics(const YAML::Node& n, AcousticConfig& a, const std::string& w
   get(n, "noise_level_db", a.noise_level_db, w);
   get(n, "transition_range_m", a.transition_range_m, w);
   getOptional(n, "absorption_override_db_per_km", a.absorption_override_db_per_km, w);
-  if (n && n["spreading"]) a.spreading = spreadingFromString(n["spreading"].as<std::string>());
+  if (n && n["spreading"]) a.spreading = spreadingFromString(vehicle_sims::valueAs<std::string>(n["spreading"], w + ".spreading"));
   if (n && n["target"]) {
     const YAML::Node t = n["target"];
     const std::string wt = w + ".target";
@@ -118,7 +96,7 @@ void applyAcoustics(const YAML::Node& n, AcousticConfig& a, const std::string& w
     get(t, "beam_m", a.target.beam_m, wt);
     get(t, "draught_m", a.target.draught_m, wt);
     getOptional(t, "broadside_ts_db", a.target.broadside_ts_db, wt);
-    if (t["aspect_model"]) a.target.aspect_model = aspectModelFromString(t["aspect_model"].as<std::string>());
+    if (t["aspect_model"]) a.target.aspect_model = aspectModelFromString(vehicle_sims::valueAs<std::string>(t["aspect_model"], wt + ".aspect_model"));
   }
 }
 
@@ -136,7 +114,7 @@ void applyTracker(const YAML::Node& n, TrackerConfig& c, const std::string& w) {
             {"mode", "expected_reports", "cycle_timeout_s", "compensate_delay", "max_residual_sigma",
              "reinit_gate_sigma", "prior_position", "prior_sigma_m", "reinit_on_first_fix", "use_sensor_model",
              "range_pair_fixes", "pair_confirmations", "trilateration", "filter"});
-  if (n && n["mode"]) c.mode = measurementModeFromString(n["mode"].as<std::string>());
+  if (n && n["mode"]) c.mode = measurementModeFromString(vehicle_sims::valueAs<std::string>(n["mode"], w + ".mode"));
   get(n, "expected_reports", c.expected_reports, w);
   get(n, "cycle_timeout_s", c.cycle_timeout_s, w);
   get(n, "compensate_delay", c.compensate_delay, w);
@@ -503,7 +481,7 @@ void enterChain(const std::string& trials_file, std::vector<std::string>& chain)
 /** `base: other.yaml` imports that file's world and trials; `environment_overrides` and the
  *  top-level `overrides` then apply to every trial (e.g. a sensitivity variant of the table). */
 TrialSet loadBasedTrials(const YAML::Node& root, const std::string& trials_file, std::vector<std::string>& chain) {
-  std::string base = root["base"].as<std::string>();
+  std::string base = vehicle_sims::valueAs<std::string>(root["base"], trials_file + ": base");
   if (base.empty() || base[0] != '/') base = dirOf(trials_file) + "/" + base;
   TrialSet b = loadTrialsChain(base, chain);
   if (root["trials"] || root["world"]) fail(trials_file, "`base` cannot be combined with `world`/`trials`");
@@ -636,7 +614,7 @@ TrialSet loadTrialsChain(const std::string& trials_file, std::vector<std::string
   TrialSet set;
   set.trials_file = trials_file;
   if (!root["world"]) fail(trials_file, "missing `world`");
-  std::string world = root["world"].as<std::string>();
+  std::string world = vehicle_sims::valueAs<std::string>(root["world"], trials_file + ": world");
   if (world.empty() || world[0] != '/') world = dirOf(trials_file) + "/" + world;
   set.world_file = world;
   const YAML::Node w = loadFile(world);

@@ -6,62 +6,64 @@
 
 namespace vehicle_sims {
 
-void YamlParamSource::addFile(const std::string& path) {
-  const YAML::Node root = vehicle_sims::loadYamlFile(path, "config file");
-  try {
-    flatten(root, "");
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument("config file '" + path + "': " + e.what());
-  }
+void configError(const std::string& where, const std::string& what) {
+  throw std::invalid_argument(where.empty() ? what : where + ": " + what);
 }
 
-void YamlParamSource::addString(const std::string& yaml, const std::string& name) {
-  try {
-    flatten(YAML::Load(yaml), "");
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument("config '" + name + "': " + e.what());
-  }
-}
-
-void YamlParamSource::flatten(const YAML::Node& n, const std::string& prefix) {
-  if (n.IsMap()) {
-    for (const auto& kv : n)
-      flatten(kv.second, prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>());
-  } else if (!prefix.empty()) {
-    leaves_[prefix] = n;
-  }
+std::string keyPath(const std::string& where, const std::string& key) {
+  return where.empty() ? key : where + "." + key;
 }
 
 namespace {
-template <typename T>
-bool scalar(const std::map<std::string, YAML::Node>& m, const std::string& key, T* v, const char* type) {
-  const auto it = m.find(key);
-  if (it == m.end()) return false;
-  try {
-    if (!it->second.IsScalar()) throw YAML::Exception(YAML::Mark(), "not a scalar");
-    *v = it->second.as<T>();
-  } catch (const YAML::Exception&) {
-    throw std::invalid_argument("parameter " + key + " must be a " + type);
-  }
-  return true;
+std::string what(const YAML::Node& n) {
+  if (!n || n.IsNull()) return "nothing";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a map";
+  constexpr std::size_t kMaxShown = 40;
+  const std::string& s = n.Scalar();
+  return "'" + (s.size() > kMaxShown ? s.substr(0, kMaxShown) + "..." : s) + "'";
 }
 }  // namespace
 
-bool YamlParamSource::get(const std::string& k, double* v) const { return scalar(leaves_, k, v, "number"); }
-bool YamlParamSource::get(const std::string& k, int* v) const { return scalar(leaves_, k, v, "integer"); }
-bool YamlParamSource::get(const std::string& k, bool* v) const { return scalar(leaves_, k, v, "boolean"); }
-bool YamlParamSource::get(const std::string& k, std::string* v) const { return scalar(leaves_, k, v, "string"); }
+std::string describeYaml(const YAML::Node& n) {
+  if (!n) return what(n);
+  const YAML::Mark m = n.Mark();
+  if (m.is_null()) return what(n);
+  return what(n) + " (line " + std::to_string(m.line + 1) + ", column " + std::to_string(m.column + 1) + ")";
+}
 
-bool YamlParamSource::get(const std::string& key, std::vector<double>* v) const {
-  const auto it = leaves_.find(key);
-  if (it == leaves_.end()) return false;
-  try {
-    if (!it->second.IsSequence()) throw YAML::Exception(YAML::Mark(), "not a list");
-    *v = it->second.as<std::vector<double>>();
-  } catch (const YAML::Exception&) {
-    throw std::invalid_argument("parameter " + key + " must be a list of numbers");
+void checkKeys(const YAML::Node& map, const std::string& where, const std::set<std::string>& allowed) {
+  if (!map) return;
+  if (!map.IsMap()) configError(where, "expected a map, got " + describeYaml(map));
+  for (const auto& kv : map) {
+    const std::string k = valueAs<std::string>(kv.first, where + " (a key)");
+    if (!allowed.count(k)) configError(where, "unknown key '" + k + "'");
   }
-  return true;
+}
+
+void ParamSource::addFile(const std::string& path) { addNode(loadYamlFile(path, "config file"), path); }
+
+void ParamSource::addString(const std::string& yaml, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    configError(name, std::string("malformed YAML: ") + e.what());
+  }
+  addNode(root, name);
+}
+
+void ParamSource::addNode(const YAML::Node& root, const std::string& name) { flatten(root, "", name); }
+
+void ParamSource::flatten(const YAML::Node& n, const std::string& prefix, const std::string& document) {
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      const std::string k = valueAs<std::string>(kv.first, document + ": " + (prefix.empty() ? "a key" : prefix + " (a key)"));
+      flatten(kv.second, prefix.empty() ? k : prefix + "." + k, document);
+    }
+  } else if (!prefix.empty()) {
+    leaves_[prefix] = Leaf{n, document};
+  }
 }
 
 }  // namespace vehicle_sims

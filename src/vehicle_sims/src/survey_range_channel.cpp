@@ -64,4 +64,30 @@ std::optional<RangeDelivery> SurveyRangeChannel::ping(double t, const Eigen::Vec
   return out;
 }
 
+SurveyRangeChannelConfig loadSurveyRangeChannelConfig(const ParamSource& p, double default_acoustic_range_m) {
+  SurveyRangeChannelConfig c;
+  c.acoustic_range_m = default_acoustic_range_m;
+  p.get("range_sigma_m", &c.range_sigma_m);
+  p.get("range_channel.model", &c.model);
+  p.get("range_channel.acoustic_range_m", &c.acoustic_range_m);
+  p.get("range_channel.range_sigma_m", &c.range_sigma_m);
+  p.get("range_channel.sound_speed_mps", &c.sound_speed_mps);
+  p.get("range_channel.modem_latency_s", &c.modem_latency_s);
+  p.get("range_channel.comm_snr_threshold_db", &c.comm_snr_threshold_db);
+  auto& a = c.acoustics;
+  p.get("range_channel.acoustics.frequency_khz", &a.frequency_khz);
+  p.get("range_channel.acoustics.power_w", &a.power_w);
+  p.get("range_channel.acoustics.temperature_c", &a.temperature_c);
+  p.get("range_channel.acoustics.salinity_ppt", &a.salinity_ppt);
+  p.get("range_channel.acoustics.ph", &a.ph);
+  p.get("range_channel.acoustics.depth_m", &a.depth_m);
+  p.get("range_channel.acoustics.noise_level_db", &a.noise_level_db);
+  std::string spreading = toString(a.spreading);
+  p.get("range_channel.acoustics.spreading", &spreading);
+  a.spreading = spreadingFromString(spreading);
+  p.get("range_channel.acoustics.transition_range_m", &a.transition_range_m);
+  c.validate();
+  return c;
+}
+
 }  // namespace vehicle_sims

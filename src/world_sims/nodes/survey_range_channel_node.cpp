@@ -30,43 +30,18 @@
 #include <std_msgs/Header.h>
 
 #include "tracking_planner/world_acoustics.h"
+#include "vehicle_sims/ros/param_tree.h"
 #include "vehicle_sims/survey_range_channel.h"
 #include <vehicle_sims/process_lifetime.h>
 #include <vehicle_sims/master_watch.h>
 
 namespace {
 
-template <typename T>
-void getParam(const ros::NodeHandle& pnh, const std::string& key, T* v) {
-  if (pnh.hasParam(key) && !pnh.getParam(key, *v))
-    throw std::invalid_argument("parameter " + key + " has the wrong type");
-}
-
-vehicle_sims::SurveyRangeChannelConfig loadConfig(const ros::NodeHandle& pnh) {
-  vehicle_sims::SurveyRangeChannelConfig c;
+vehicle_sims::SurveyRangeChannelConfig loadConfig(const vehicle_sims::ParamSource& p) {
   // The survey's own keys first (same defaults as mrobot's batch loader), range_channel/* over them.
-  getParam(pnh, "cna/acoustic_range_m", &c.acoustic_range_m);
-  getParam(pnh, "range_sigma_m", &c.range_sigma_m);
-  getParam(pnh, "range_channel/model", &c.model);
-  getParam(pnh, "range_channel/acoustic_range_m", &c.acoustic_range_m);
-  getParam(pnh, "range_channel/range_sigma_m", &c.range_sigma_m);
-  getParam(pnh, "range_channel/sound_speed_mps", &c.sound_speed_mps);
-  getParam(pnh, "range_channel/modem_latency_s", &c.modem_latency_s);
-  getParam(pnh, "range_channel/comm_snr_threshold_db", &c.comm_snr_threshold_db);
-  auto& a = c.acoustics;
-  getParam(pnh, "range_channel/acoustics/frequency_khz", &a.frequency_khz);
-  getParam(pnh, "range_channel/acoustics/power_w", &a.power_w);
-  getParam(pnh, "range_channel/acoustics/temperature_c", &a.temperature_c);
-  getParam(pnh, "range_channel/acoustics/salinity_ppt", &a.salinity_ppt);
-  getParam(pnh, "range_channel/acoustics/ph", &a.ph);
-  getParam(pnh, "range_channel/acoustics/depth_m", &a.depth_m);
-  getParam(pnh, "range_channel/acoustics/noise_level_db", &a.noise_level_db);
-  std::string spreading = vehicle_sims::toString(a.spreading);
-  getParam(pnh, "range_channel/acoustics/spreading", &spreading);
-  a.spreading = vehicle_sims::spreadingFromString(spreading);
-  getParam(pnh, "range_channel/acoustics/transition_range_m", &a.transition_range_m);
-  c.validate();
-  return c;
+  double acoustic_range_m = vehicle_sims::SurveyRangeChannelConfig{}.acoustic_range_m;
+  p.get("cna.acoustic_range_m", &acoustic_range_m);
+  return vehicle_sims::loadSurveyRangeChannelConfig(p, acoustic_range_m);
 }
 
 class SurveyRangeChannelRos {
@@ -205,15 +180,16 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh, pnh("~");
   std::unique_ptr<SurveyRangeChannelRos> node;
   try {
+    const vehicle_sims::ParamSource p = vehicle_sims::paramSource(pnh);
     int seed = 1;
-    getParam(pnh, "seed", &seed);
+    p.get("seed", &seed);
     bool lockstep = false;
     double vehicle_step_s = 0.05;
-    getParam(pnh, "lockstep", &lockstep);
-    getParam(pnh, "vehicle_step_s", &vehicle_step_s);
-    if (!(vehicle_step_s > 0.0) || !std::isfinite(vehicle_step_s))
-      throw std::invalid_argument("parameter vehicle_step_s must be > 0 (got " + std::to_string(vehicle_step_s) + ")");
-    node = std::make_unique<SurveyRangeChannelRos>(nh, loadConfig(pnh), static_cast<std::uint64_t>(seed), lockstep,
+    p.get("lockstep", &lockstep);
+    p.get("vehicle_step_s", &vehicle_step_s);
+    if (!(vehicle_step_s > 0.0))
+      vehicle_sims::configError(p.where("vehicle_step_s"), "must be > 0 (got " + std::to_string(vehicle_step_s) + ")");
+    node = std::make_unique<SurveyRangeChannelRos>(nh, loadConfig(p), static_cast<std::uint64_t>(seed), lockstep,
                                                    vehicle_step_s);
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("survey_range_channel_node: invalid configuration: " << e.what());

@@ -21,6 +21,5 @@ using vehicle_sims::loadCameraModel;
 using vehicle_sims::loadTargetModel;
 using vehicle_sims::ParamSource;
 using vehicle_sims::TargetModel;
-using vehicle_sims::YamlParamSource;
 
 }  // namespace mrobot

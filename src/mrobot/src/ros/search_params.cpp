@@ -1,6 +1,6 @@
 #include "mrobot/ros/search_params.h"
 
-#include "mrobot/ros/param_tree.h"
+#include "vehicle_sims/ros/param_tree.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -16,7 +16,7 @@ SearchParams loadSearchParams(const ros::NodeHandle& pnh) {
   if (pnh.getParam("overlay", file) && !file.empty()) {
     p.config = search_planner::loadMissionConfig(file, p.config);
   }
-  const std::string server = getParamTree(pnh, "search");
+  const std::string server = vehicle_sims::getParamTree(pnh, "search");
   if (!server.empty()) {
     try {
       p.config = search_planner::parseMissionConfig(server, p.config);
@@ -47,7 +47,7 @@ SearchParams loadSearchParams(const ros::NodeHandle& pnh) {
 }
 
 void publishSearchParams(const ros::NodeHandle& pnh, const SearchParams& p) {
-  setParamTree(pnh, "search", search_planner::dumpMissionConfig(p.config));
+  vehicle_sims::setParamTree(pnh, "search", search_planner::dumpMissionConfig(p.config));
 }
 
 }  // namespace mrobot

@@ -20,15 +20,15 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "mrobot/ros/conversions.h"
-#include "vehicle_sims/ros/ros_param_source.h"
 #include "mrobot/ros/survey_markers.h"
 #include "mrobot/survey_config.h"
+#include "vehicle_sims/ros/param_tree.h"
 
 namespace mrobot {
 
 bool SurveyMissionRos::loadConfig() {
   try {
-    vehicle_sims::RosParamSource params(pnh_);
+    const ParamSource params = vehicle_sims::paramSource(pnh_);
     mission_ = std::make_unique<SurveyMission>(loadSurveyMissionConfig(params));
     params.get("stale_timeout_s", &stale_timeout_s_);
     params.get("start_delay_s", &start_delay_s_);

@@ -1,6 +1,6 @@
 #include "mrobot/ros/tracking_mission_ros.h"
 
-#include "mrobot/ros/param_tree.h"
+#include "vehicle_sims/ros/param_tree.h"
 
 #include <algorithm>
 #include <cmath>
@@ -144,7 +144,7 @@ void TrackingMissionRos::configure() {
   // see the same config as a batch run with the same cap.
   if (max_duration_s > 0.0) config_.max_duration_s = std::min(config_.max_duration_s, max_duration_s);
   config_.validate();
-  setParamTree(pnh_, "tracking", tracking_planner::dumpMissionConfig(config_));  // the effective trial
+  vehicle_sims::setParamTree(pnh_, "tracking", tracking_planner::dumpMissionConfig(config_));  // the effective trial
   pnh_.param("report_window_s", lead_options_.report_window_s, lead_options_.report_window_s);
   pnh_.param("stall_timeout_s", lead_options_.stall_timeout_s, lead_options_.stall_timeout_s);
   pnh_.param("wait_for_scenario", wait_for_scenario_, wait_for_scenario_);

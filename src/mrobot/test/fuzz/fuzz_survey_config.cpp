@@ -1,6 +1,6 @@
-// libFuzzer harness: survey mission and batch vehicle configs (YamlParamSource +
+// libFuzzer harness: survey mission and batch vehicle configs (ParamSource +
 // loadSurveyMissionConfig / loadTargetModel / loadCameraModel / loadBatchVehicle, the
-// loaders of config/survey/*.yaml used by survey_study and, through RosParamSource, by
+// loaders of config/survey/*.yaml used by survey_study and, through the parameter tree as YAML, by
 // mrobot_node). Each loader either returns a configuration that is valid (validate() passes;
 // a batch vehicle has a finite start and finite, positive speed and turn rate) or throws
 // std::invalid_argument naming the parameter.
@@ -24,7 +24,7 @@ void loadOrReject(F&& f) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  mrobot::YamlParamSource p;
+  mrobot::ParamSource p;
   try {
     p.addString(std::string(reinterpret_cast<const char*>(data), size), "fuzz.yaml");
   } catch (const std::invalid_argument&) {

@@ -19,6 +19,8 @@
 #include <vehicle_sims/acoustics.h>
 #include <vehicle_sims/detection_model.h>
 
+#include "vehicle_sims/param_source.h"
+
 namespace vehicle_sims {
 
 struct SurveyRangeChannelConfig {
@@ -32,6 +34,14 @@ struct SurveyRangeChannelConfig {
   /** @throws std::invalid_argument naming the bad field. */
   void validate() const;
 };
+
+/**
+ * The survey config's `range_sigma_m` and `range_channel.*` keys (the batch tool's YAML files
+ * and survey_range_channel_node's private parameters alike); `default_acoustic_range_m` is the
+ * survey's `cna.acoustic_range_m`, which `range_channel.acoustic_range_m` overrides.
+ * @throws std::invalid_argument naming the file and key of a mistyped or invalid value
+ */
+SurveyRangeChannelConfig loadSurveyRangeChannelConfig(const ParamSource& p, double default_acoustic_range_m);
 
 /** One ping that got through. */
 struct RangeDelivery {

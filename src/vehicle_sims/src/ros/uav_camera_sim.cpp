@@ -9,12 +9,12 @@
 #include <sensor_msgs/image_encodings.h>
 
 #include "vehicle_sims/ros/conversions.h"
-#include "vehicle_sims/ros/ros_param_source.h"
+#include "vehicle_sims/ros/param_tree.h"
 
 namespace vehicle_sims {
 
 UavCameraSim::UavCameraSim(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh) {
-  RosParamSource p(pnh);
+  const ParamSource p = paramSource(pnh);
   camera_ = loadCameraModel(p);
   target_ = loadTargetModel(p);
   int seed = 7;

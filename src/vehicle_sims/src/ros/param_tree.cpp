@@ -1,10 +1,10 @@
-#include "mrobot/ros/param_tree.h"
+#include "vehicle_sims/ros/param_tree.h"
 
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
 
-namespace mrobot {
+namespace vehicle_sims {
 
 YAML::Node toYaml(const XmlRpc::XmlRpcValue& v) {
   XmlRpc::XmlRpcValue& m = const_cast<XmlRpc::XmlRpcValue&>(v);  // XmlRpcValue's accessors are not const
@@ -80,4 +80,14 @@ std::string getParamTree(const ros::NodeHandle& nh, const std::string& key) {
   return em.c_str();
 }
 
-}  // namespace mrobot
+ParamSource paramSource(const ros::NodeHandle& nh, const std::string& key) {
+  ParamSource p;
+  XmlRpc::XmlRpcValue v;
+  if (!nh.getParam(key, v)) return p;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+    throw std::invalid_argument(nh.resolveName(key) + ": expected a map of config keys");
+  p.addNode(toYaml(v), nh.resolveName(key));
+  return p;
+}
+
+}  // namespace vehicle_sims

@@ -1,9 +1,11 @@
 #pragma once
 /**
  * @file param_tree.h
- * Effective configurations on the parameter server: a config struct's YAML dump becomes a
- * parameter subtree (`rosparam get /mrobot/search` shows it), and a subtree set by the user
- * reads back as YAML to overlay the config files.
+ * The ROS side of the one parameter-source pattern (vehicle_sims/param_source.h): a node's
+ * parameter tree becomes YAML once and goes to the same loaders as the YAML files, so a
+ * parameter is read, type-checked and reported in one way in ROS and in batch. The other way,
+ * a config struct's YAML dump becomes a parameter subtree (`rosparam get /mrobot/search`
+ * shows the effective configuration).
  */
 #include <string>
 
@@ -11,7 +13,9 @@
 #include <xmlrpcpp/XmlRpcValue.h>
 #include <yaml-cpp/yaml.h>
 
-namespace mrobot {
+#include "vehicle_sims/param_source.h"
+
+namespace vehicle_sims {
 
 /** A parameter-server value as YAML: struct -> map, array -> sequence, scalars as themselves. */
 YAML::Node toYaml(const XmlRpc::XmlRpcValue& v);
@@ -36,4 +40,12 @@ void setParamTree(const ros::NodeHandle& nh, const std::string& key, const std::
  */
 std::string getParamTree(const ros::NodeHandle& nh, const std::string& key);
 
-}  // namespace mrobot
+/**
+ * The subtree `key` of `nh` (default: the node handle's own namespace, e.g. a node's private
+ * parameters) as a ParamSource whose errors name the namespace ("/mrobot: cna.speed_mps:
+ * expected a finite number, got 'fast'"); empty when the subtree is not set.
+ * @throws std::invalid_argument naming the parameter when it is not a map
+ */
+ParamSource paramSource(const ros::NodeHandle& nh, const std::string& key = "");
+
+}  // namespace vehicle_sims
