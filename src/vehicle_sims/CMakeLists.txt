@@ -100,7 +100,7 @@ target_link_libraries(uav_camera_sim_node ${PROJECT_NAME}_ros ${PROJECT_NAME}_co
 
 add_executable(sim_clock_node nodes/sim_clock_node.cpp)
 target_compile_options(sim_clock_node PRIVATE ${VS_WARNINGS})
-target_link_libraries(sim_clock_node ${catkin_LIBRARIES})
+target_link_libraries(sim_clock_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 add_dependencies(sim_clock_node ${catkin_EXPORTED_TARGETS})
 
 add_executable(sim_benchmark bench/sim_benchmark.cpp)

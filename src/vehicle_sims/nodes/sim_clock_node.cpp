@@ -34,6 +34,7 @@
 #include <ros/ros.h>
 
 #include "vehicle_sims/process_lifetime.h"
+#include "vehicle_sims/ros/param_tree.h"
 #include "vehicle_sims/master_watch.h"
 #include <rosgraph_msgs/Clock.h>
 #include <xmlrpcpp/XmlRpcValue.h>
@@ -126,16 +127,18 @@ struct ClockParams {
 /** Reads the parameters; throws std::invalid_argument naming the first bad one. */
 ClockParams readParams(const ros::NodeHandle& pnh) {
   ClockParams p;
-  pnh.param("hold_for_recorder", p.recorder, p.recorder);
-  pnh.param("hold_for_topics", p.hold_topics, p.hold_topics);
-  pnh.param("hold_timeout_s", p.hold_timeout_s, p.hold_timeout_s);
-  pnh.param("step_s", p.step_s, p.step_s);
-  pnh.param("rate", p.rate, p.rate);
-  pnh.param("max_duration_s", p.max_duration_s, p.max_duration_s);
-  pnh.param("start_s", p.start_s, p.start_s);
-  pnh.param("first_tick_s", p.first_tick_s, p.step_s);
-  pnh.param("lockstep_clients", p.lockstep_clients, p.lockstep_clients);
-  pnh.param("lockstep_timeout_s", p.lockstep_timeout_s, p.lockstep_timeout_s);
+  const vehicle_sims::ParamSource s = vehicle_sims::paramSource(pnh);
+  s.get("hold_for_recorder", &p.recorder);
+  s.get("hold_for_topics", &p.hold_topics);
+  s.get("hold_timeout_s", &p.hold_timeout_s);
+  s.get("step_s", &p.step_s);
+  s.get("rate", &p.rate);
+  s.get("max_duration_s", &p.max_duration_s);
+  s.get("start_s", &p.start_s);
+  p.first_tick_s = p.step_s;
+  s.get("first_tick_s", &p.first_tick_s);
+  s.get("lockstep_clients", &p.lockstep_clients);
+  s.get("lockstep_timeout_s", &p.lockstep_timeout_s);
   const auto require = [](bool ok, const std::string& name, const std::string& rule, double got) {
     if (ok) return;
     std::ostringstream os;

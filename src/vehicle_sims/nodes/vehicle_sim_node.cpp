@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   XmlRpc::XmlRpcValue params;
   if (!ros::param::get(pnh.getNamespace(), params)) {
     ROS_ERROR_STREAM("vehicle_sim_node: invalid configuration in " << pnh.getNamespace()
-                                                                   << ": name: required parameter is missing "
+                                                                   << ": parameters: missing key 'name' "
                                                                       "(no private parameters at all)");
     return 1;
   }

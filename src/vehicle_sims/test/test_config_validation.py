@@ -54,7 +54,7 @@ class ConfigValidationTest(unittest.TestCase):
         self.assertNotIn("ERROR", err)
 
     def test_missing_name(self):
-        self.assert_rejected("bad_missing_name", "name: required parameter is missing")
+        self.assert_rejected("bad_missing_name", "parameters: missing key 'name'")
 
     def test_negative_speed(self):
         self.assert_rejected("bad_negative_speed", "uuv.cruise_speed_mps must be > 0")
@@ -63,13 +63,13 @@ class ConfigValidationTest(unittest.TestCase):
         self.assert_rejected("bad_unknown_type", "unknown vehicle type 'submarine'")
 
     def test_unknown_key(self):
-        self.assert_rejected("bad_unknown_key", "usv.max_sped_mps: unknown parameter")
+        self.assert_rejected("bad_unknown_key", "usv: unknown key 'max_sped_mps'")
 
     def test_nan(self):
-        self.assert_rejected("bad_nan", "initial_pose.x must be finite")
+        self.assert_rejected("bad_nan", "initial_pose.x: expected a finite number, got '.nan'")
 
     def test_no_params(self):
-        self.assert_rejected("nothing_here", "name: required parameter is missing")
+        self.assert_rejected("nothing_here", "parameters: missing key 'name'")
 
     def test_shipped_examples(self):
         """The example configs in the workspace's config/vehicles/ are accepted."""

@@ -51,9 +51,9 @@ TEST(ParamLoader, GoodUuvAccepted) {
 
 TEST(ParamLoader, MissingFieldsNamed) {
   XmlRpcValue p = goodUuv(false, true);
-  EXPECT_NE(errorOf(p).find("name: required parameter is missing"), std::string::npos) << errorOf(p);
+  EXPECT_NE(errorOf(p).find("parameters: missing key 'name'"), std::string::npos) << errorOf(p);
   p = goodUuv(true, false);
-  EXPECT_NE(errorOf(p).find("type: required"), std::string::npos);
+  EXPECT_NE(errorOf(p).find("missing key 'type'"), std::string::npos);
 }
 
 TEST(ParamLoader, NegativeSpeedNamed) {
@@ -70,10 +70,10 @@ TEST(ParamLoader, UnknownTypeAndKeysNamed) {
   EXPECT_NE(errorOf(p).find("unknown vehicle type 'submarine'"), std::string::npos);
   p = goodUuv();
   p["uuv"]["crusie_speed_mps"] = 1.0;
-  EXPECT_NE(errorOf(p).find("uuv.crusie_speed_mps: unknown parameter"), std::string::npos) << errorOf(p);
+  EXPECT_NE(errorOf(p).find("uuv: unknown key 'crusie_speed_mps'"), std::string::npos) << errorOf(p);
   p = goodUuv();
   p["uuv"]["max_speed_mps"] = std::string("fast");
-  EXPECT_NE(errorOf(p).find("uuv.max_speed_mps: expected a number"), std::string::npos);
+  EXPECT_NE(errorOf(p).find("uuv.max_speed_mps: expected a finite number"), std::string::npos);
   p = goodUuv();
   p["step_s"] = 0.0;
   EXPECT_NE(errorOf(p).find("step_s"), std::string::npos);

@@ -32,6 +32,7 @@
 #include "tracking_planner/trial_config.h"
 #include "tracking_planner/trial_world.h"
 #include <vehicle_sims/process_lifetime.h>
+#include <vehicle_sims/ros/param_tree.h>
 #include <vehicle_sims/master_watch.h>
 
 namespace {
@@ -76,18 +77,18 @@ ScenarioParams readParams(const ros::NodeHandle& pnh) {
   ScenarioParams p;
   std::string trials_file = tracking_planner::defaultConfigDir() + "/trials.yaml", solution = "uuv";
   int trial = -1;
-  pnh.param("trials_file", trials_file, trials_file);
-  if (!pnh.getParam("trial", trial)) throw std::invalid_argument(pnh.resolveName("trial") + " is required");
-  pnh.param("solution", solution, solution);
-  pnh.param("team", p.team, p.team);
-  pnh.param("target", p.target_name, p.target_name);
-  pnh.param("service_timeout_s", p.timeout_s, p.timeout_s);
-  pnh.param("lockstep", p.lockstep, p.lockstep);
+  const vehicle_sims::ParamSource s = vehicle_sims::paramSource(pnh);
+  s.get("trials_file", &trials_file);
+  if (!s.get("trial", &trial)) vehicle_sims::configError(pnh.getNamespace(), "missing key 'trial'");
+  s.get("solution", &solution);
+  s.get("team", &p.team);
+  s.get("target", &p.target_name);
+  s.get("service_timeout_s", &p.timeout_s);
+  s.get("lockstep", &p.lockstep);
   double max_duration_s = 0.0;
-  pnh.param("max_duration_s", max_duration_s, max_duration_s);
-  if (!std::isfinite(max_duration_s) || max_duration_s < 0.0)
-    throw std::invalid_argument(pnh.resolveName("max_duration_s") + " must be >= 0 (0 = the trial's)");
-  pnh.param("hold_client", p.hold_client, p.hold_client);
+  s.get("max_duration_s", &max_duration_s);
+  if (max_duration_s < 0.0) vehicle_sims::configError(s.where("max_duration_s"), "must be >= 0 (0 = the trial's)");
+  s.get("hold_client", &p.hold_client);
   const tracking_planner::TrialSet set = tracking_planner::loadTrials(trials_file);
   p.datum = set.datum;
   p.cfg = set.byId(trial).forSolution(tracking_planner::solutionFromString(solution));

@@ -37,6 +37,11 @@ std::string keyPath(const std::string& where, const std::string& key);
  *  in the file (" (line 3, column 5)") when it was read from one. */
 std::string describeYaml(const YAML::Node& n);
 
+template <typename T>
+struct IsList : std::false_type {};
+template <typename U>
+struct IsList<std::vector<U>> : std::true_type {};
+
 /** What a value of type T must be, for the error text ("a finite number", "an integer", ...). */
 template <typename T>
 const char* kindOf() {
@@ -48,19 +53,22 @@ const char* kindOf() {
     return "a finite number";
   } else if constexpr (std::is_same_v<T, std::string>) {
     return "a string";
+  } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+    return "a list of strings";
   } else {
+    static_assert(std::is_same_v<T, std::vector<double>>, "a config value is a scalar or a list of them");
     return "a list of finite numbers";
   }
 }
 
 /**
- * `n` as T (bool, an integer type, double, std::string or std::vector<double>); a number must
- * be finite (NaN and inf are refused).
+ * `n` as T (bool, an integer type, double, std::string, or a std::vector of double or
+ * std::string); a number must be finite (NaN and inf are refused).
  * @throws std::invalid_argument "<where>: expected <kind>, got <n>"
  */
 template <typename T>
 T valueAs(const YAML::Node& n, const std::string& where) {
-  constexpr bool kList = std::is_same_v<T, std::vector<double>>;
+  constexpr bool kList = IsList<T>::value;
   bool ok = kList ? n.IsSequence() : n.IsScalar();
   T v{};
   if (ok) {
@@ -72,7 +80,7 @@ T valueAs(const YAML::Node& n, const std::string& where) {
   }
   if constexpr (std::is_floating_point_v<T>) {
     ok = ok && std::isfinite(v);
-  } else if constexpr (kList) {
+  } else if constexpr (std::is_same_v<T, std::vector<double>>) {
     for (const double x : v) ok = ok && std::isfinite(x);
   }
   if (!ok) configError(where, std::string("expected ") + kindOf<T>() + ", got " + describeYaml(n));
@@ -129,6 +137,12 @@ class ParamSource {
     return true;
   }
   bool has(const std::string& key) const { return leaves_.count(key) > 0; }
+  /** The value at `key` (an undefined node when absent), for a composite value a loader walks
+   *  with valueAs (e.g. a list of [x, y]). */
+  YAML::Node node(const std::string& key) const {
+    const auto it = leaves_.find(key);
+    return it == leaves_.end() ? YAML::Node(YAML::NodeType::Undefined) : it->second.value;
+  }
   /** "<document>: <key>" for a loader's own checks of a value read (just `key` when absent). */
   std::string where(const std::string& key) const {
     const auto it = leaves_.find(key);

@@ -1,5 +1,8 @@
 #include "ros/param_loader.h"
 
+#include "vehicle_sims/param_source.h"
+#include "vehicle_sims/ros/param_tree.h"
+
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -10,90 +13,32 @@ namespace vehicle_sims {
 
 namespace {
 
-using XmlRpc::XmlRpcValue;
-
-std::string typeName(const XmlRpcValue& v) {
-  switch (v.getType()) {
-    case XmlRpcValue::TypeBoolean:
-      return "a bool";
-    case XmlRpcValue::TypeInt:
-      return "an int";
-    case XmlRpcValue::TypeDouble:
-      return "a double";
-    case XmlRpcValue::TypeString:
-      return "a string";
-    case XmlRpcValue::TypeArray:
-      return "a list";
-    case XmlRpcValue::TypeStruct:
-      return "a dictionary";
-    default:
-      return "an unsupported value";
-  }
-}
-
-std::string join(const std::string& prefix, const std::string& key) {
-  return prefix.empty() ? key : prefix + "." + key;
-}
-
-/** Mutable-copy wrapper: XmlRpcValue's accessors are non-const. */
+/** One map of the parameter tree (as YAML) and its dotted path, read with the shared typed
+ *  key reader (vehicle_sims/param_source.h). */
 class Node {
  public:
-  Node(const XmlRpcValue& v, std::string path) : v_(v), path_(std::move(path)) {  // XmlRpcValue has no move
-    if (v_.getType() != XmlRpcValue::TypeStruct)
-      throw std::invalid_argument((path_.empty() ? std::string("parameters") : path_) +
-                                  ": expected a dictionary, got " + typeName(v_));
+  Node(YAML::Node v, std::string path) : v_(std::move(v)), path_(std::move(path)) {
+    if (!v_.IsMap()) configError(where(), "expected a map, got " + describeYaml(v_));
   }
-  bool has(const std::string& k) { return v_.hasMember(k); }
+  bool has(const std::string& k) const { return static_cast<bool>(v_[k]); }
   const std::string& path() const { return path_; }
-
-  void allowOnly(const std::set<std::string>& keys) {
-    for (auto it = v_.begin(); it != v_.end(); ++it)
-      if (keys.count(it->first) == 0) throw std::invalid_argument(join(path_, it->first) + ": unknown parameter");
-  }
-
-  void number(const std::string& k, double& out) {
-    if (!has(k)) return;
-    XmlRpcValue& x = v_[k];
-    if (x.getType() == XmlRpcValue::TypeDouble)
-      out = static_cast<double>(x);
-    else if (x.getType() == XmlRpcValue::TypeInt)
-      out = static_cast<int>(x);
-    else
-      throw std::invalid_argument(join(path_, k) + ": expected a number, got " + typeName(x));
-    if (!std::isfinite(out)) throw std::invalid_argument(join(path_, k) + " must be finite");
-  }
-  void integer(const std::string& k, int& out) {
-    if (!has(k)) return;
-    XmlRpcValue& x = v_[k];
-    if (x.getType() != XmlRpcValue::TypeInt)
-      throw std::invalid_argument(join(path_, k) + ": expected an int, got " + typeName(x));
-    out = static_cast<int>(x);
-  }
-  void boolean(const std::string& k, bool& out) {
-    if (!has(k)) return;
-    XmlRpcValue& x = v_[k];
-    if (x.getType() != XmlRpcValue::TypeBoolean)
-      throw std::invalid_argument(join(path_, k) + ": expected true/false, got " + typeName(x));
-    out = static_cast<bool>(x);
-  }
-  void string(const std::string& k, std::string& out) {
-    if (!has(k)) return;
-    XmlRpcValue& x = v_[k];
-    if (x.getType() != XmlRpcValue::TypeString)
-      throw std::invalid_argument(join(path_, k) + ": expected a string, got " + typeName(x));
-    out = static_cast<std::string>(x);
-  }
-  std::string requiredString(const std::string& k) {
-    if (!has(k)) throw std::invalid_argument(join(path_, k) + ": required parameter is missing");
+  void allowOnly(const std::set<std::string>& keys) const { checkKeys(v_, where(), keys); }
+  void number(const std::string& k, double& out) const { readKey(v_, k, out, path_); }
+  void integer(const std::string& k, int& out) const { readKey(v_, k, out, path_); }
+  void boolean(const std::string& k, bool& out) const { readKey(v_, k, out, path_); }
+  void string(const std::string& k, std::string& out) const { readKey(v_, k, out, path_); }
+  void requiredNumber(const std::string& k, double& out) const { requireKey(v_, k, out, where()); }
+  std::string requiredString(const std::string& k) const {
     std::string s;
-    string(k, s);
+    requireKey(v_, k, s, where());
     return s;
   }
-  Node child(const std::string& k) { return Node(v_[k], join(path_, k)); }
-  XmlRpcValue& raw(const std::string& k) { return v_[k]; }
+  Node child(const std::string& k) const { return Node(v_[k], keyPath(path_, k)); }
+  YAML::Node raw(const std::string& k) const { return v_[k]; }
 
  private:
-  XmlRpcValue v_;
+  std::string where() const { return path_.empty() ? std::string("parameters") : path_; }
+  const YAML::Node v_;
   std::string path_;
 };
 
@@ -151,10 +96,9 @@ void parseUav(Node n, UavConfig& c) {
   n.number("acceptance_radius_m", c.acceptance_radius_m);
 }
 
-XmlRpcValue& listAt(Node& n, const std::string& k) {
-  XmlRpcValue& l = n.raw(k);
-  if (l.getType() != XmlRpcValue::TypeArray)
-    throw std::invalid_argument(join(n.path(), k) + ": expected a list, got " + typeName(l));
+YAML::Node listAt(const Node& n, const std::string& k) {
+  YAML::Node l = n.raw(k);
+  if (!l.IsSequence()) configError(keyPath(n.path(), k), "expected a list, got " + describeYaml(l));
   return l;
 }
 
@@ -162,9 +106,8 @@ TargetLeg parseLeg(Node n) {
   n.allowOnly(
       {"trigger", "value", "heading_rad", "heading_deg", "heading_change_rad", "heading_change_deg", "speed_mps"});
   TargetLeg leg;
-  leg.trigger = targetTriggerFromString(n.requiredString("trigger"), join(n.path(), "trigger"));
-  if (!n.has("value")) throw std::invalid_argument(join(n.path(), "value") + ": required parameter is missing");
-  n.number("value", leg.value);
+  leg.trigger = targetTriggerFromString(n.requiredString("trigger"), keyPath(n.path(), "trigger"));
+  n.requiredNumber("value", leg.value);
   int given = 0;
   double h = 0.0;
   if (n.has("heading_rad")) {
@@ -202,10 +145,8 @@ Waypoint parseWaypoint(Node n, std::uint32_t index) {
   n.allowOnly({"x", "y", "z", "acceptance_radius_m", "speed_mps"});
   Waypoint w;
   w.index = index;
-  if (!n.has("x")) throw std::invalid_argument(join(n.path(), "x") + ": required parameter is missing");
-  if (!n.has("y")) throw std::invalid_argument(join(n.path(), "y") + ": required parameter is missing");
-  n.number("x", w.x);
-  n.number("y", w.y);
+  n.requiredNumber("x", w.x);
+  n.requiredNumber("y", w.y);
   n.number("z", w.z);
   n.number("acceptance_radius_m", w.acceptance_radius_m);
   n.number("speed_mps", w.speed_mps);
@@ -216,7 +157,7 @@ void parseTarget(Node n, TargetConfig& c) {
   n.allowOnly({"mode", "speed_mps", "speed_kn", "max_turn_rate_rad_s", "acceptance_radius_m", "legs", "waypoints"});
   std::string mode;
   n.string("mode", mode);
-  if (!mode.empty()) c.mode = targetModeFromString(mode, join(n.path(), "mode"));
+  if (!mode.empty()) c.mode = targetModeFromString(mode, keyPath(n.path(), "mode"));
   if (n.has("speed_mps") && n.has("speed_kn"))
     throw std::invalid_argument(n.path() + ": give speed_mps or speed_kn, not both");
   n.number("speed_mps", c.speed_mps);
@@ -228,16 +169,16 @@ void parseTarget(Node n, TargetConfig& c) {
   n.number("max_turn_rate_rad_s", c.max_turn_rate_rad_s);
   n.number("acceptance_radius_m", c.acceptance_radius_m);
   if (n.has("legs")) {
-    XmlRpcValue& l = listAt(n, "legs");
+    const YAML::Node l = listAt(n, "legs");
     c.legs.clear();
-    for (int i = 0; i < l.size(); ++i)
-      c.legs.push_back(parseLeg(Node(l[i], join(n.path(), "legs[" + std::to_string(i) + "]"))));
+    for (std::size_t i = 0; i < l.size(); ++i)
+      c.legs.push_back(parseLeg(Node(l[i], keyPath(n.path(), "legs[" + std::to_string(i) + "]"))));
   }
   if (n.has("waypoints")) {
-    XmlRpcValue& l = listAt(n, "waypoints");
+    const YAML::Node l = listAt(n, "waypoints");
     c.waypoints.clear();
-    for (int i = 0; i < l.size(); ++i)
-      c.waypoints.push_back(parseWaypoint(Node(l[i], join(n.path(), "waypoints[" + std::to_string(i) + "]")),
+    for (std::size_t i = 0; i < l.size(); ++i)
+      c.waypoints.push_back(parseWaypoint(Node(l[i], keyPath(n.path(), "waypoints[" + std::to_string(i) + "]")),
                                           static_cast<std::uint32_t>(i)));
   }
 }
@@ -255,7 +196,9 @@ void NodeConfig::validate() const {
   if (frame_id.empty()) throw std::invalid_argument("frame_id must not be empty");
 }
 
-NodeConfig parseNodeConfig(const XmlRpc::XmlRpcValue& params) {
+NodeConfig parseNodeConfig(const XmlRpc::XmlRpcValue& params) { return parseNodeConfig(toYaml(params)); }
+
+NodeConfig parseNodeConfig(const YAML::Node& params) {
   Node root(params, "");
   root.allowOnly({"name", "type", "initial_pose", "seed", "step_s", "publish_period_s", "path_period_s",
                   "path_publish_period_s", "path_max_poses", "frame_id", "resume", "lockstep", "uuv", "usv", "uav",

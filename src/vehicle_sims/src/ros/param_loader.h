@@ -1,14 +1,16 @@
 #pragma once
 /**
  * @file param_loader.h
- * Parameter-server (XmlRpc) -> config for vehicle_sim_node. Starts from the struct
- * defaults, overlays the given keys, rejects unknown keys and validates. Every error is a
- * std::invalid_argument whose message names the parameter (dotted path, e.g.
- * "uuv.cruise_speed_mps must be > 0 (got -1)").
+ * Parameter tree -> config for vehicle_sim_node. Starts from the struct defaults, overlays
+ * the given keys, rejects unknown keys and validates, with the shared typed key reader
+ * (vehicle_sims/param_source.h): every error is a std::invalid_argument whose message names
+ * the parameter by its dotted path ("uuv.cruise_speed_mps: expected a finite number, got
+ * 'fast'", "uuv: unknown key 'crusie_speed_mps'", "uuv.cruise_speed_mps must be > 0 (got -1)").
  */
 #include <string>
 
 #include <xmlrpcpp/XmlRpcValue.h>
+#include <yaml-cpp/yaml.h>
 
 #include "vehicle_sims/config.h"
 
@@ -39,10 +41,12 @@ struct NodeConfig {
 };
 
 /**
- * Parse the private parameter namespace of the node (an XmlRpc struct).
+ * Parse the private parameter namespace of the node (a map).
  * Required: `name`, `type`. See config/vehicles/uuv.yaml (and usv, uav, target) for all keys.
  * @throws std::invalid_argument naming the missing / mistyped / unknown / invalid parameter.
  */
+NodeConfig parseNodeConfig(const YAML::Node& params);
+/** The same, for the private namespace as the parameter server returns it (converted once). */
 NodeConfig parseNodeConfig(const XmlRpc::XmlRpcValue& params);
 
 }  // namespace vehicle_sims

@@ -10,6 +10,7 @@
 #include "tracking_planner/tracking_lead.h"
 #include "tracking_planner/tracking_vehicles.h"
 #include "tracking_planner/trial_config.h"
+#include "vehicle_sims/ros/param_tree.h"
 
 namespace world_sims {
 
@@ -29,26 +30,18 @@ using vehicle_sims::spreadingFromString;
 using vehicle_sims::TargetTruth;
 using vehicle_sims::toString;
 
-namespace {
-
-template <typename T>
-void param(const ros::NodeHandle& pnh, const std::string& name, T& value) {
-  pnh.param(name, value, value);
-}
-
-}  // namespace
-
 // A flat table of parameter reads and their range checks, one line per field: long, not complex.
 // NOLINTNEXTLINE(readability-function-size)
 ChannelNodeConfig loadChannelNodeConfig(const ros::NodeHandle& pnh) {
   ChannelNodeConfig c;
+  const vehicle_sims::ParamSource p = vehicle_sims::paramSource(pnh);
   // ~trial (with ~trials_file, ~solution): start from that trial's acoustic environment,
   // channel, ping period and (LBL) beacon positions; the parameters below still override.
   int trial = -1;
-  if (pnh.getParam("trial", trial)) {
+  if (p.get("trial", &trial)) {
     std::string trials_file = defaultConfigDir() + "/trials.yaml", solution = "uuv";
-    param(pnh, "trials_file", trials_file);
-    param(pnh, "solution", solution);
+    p.get("trials_file", &trials_file);
+    p.get("solution", &solution);
     const TrackingMissionConfig m = loadTrials(trials_file).byId(trial).forSolution(solutionFromString(solution));
     c.acoustics = m.acoustics;
     c.channel = m.channel;
@@ -59,52 +52,47 @@ ChannelNodeConfig loadChannelNodeConfig(const ros::NodeHandle& pnh) {
     c.lead_index = m.lead_index;
     if (m.solution == Solution::kLbl) c.lbl_beacons = m.sensor_positions;
   }
-  param(pnh, "sources", c.sources);
-  XmlRpc::XmlRpcValue beacons;
-  if (pnh.getParam("lbl_beacons", beacons)) {
-    if (beacons.getType() != XmlRpc::XmlRpcValue::TypeArray)
-      throw std::invalid_argument("~lbl_beacons must be a list of [x, y]");
-    for (int i = 0; i < beacons.size(); ++i) {
-      if (beacons[i].getType() != XmlRpc::XmlRpcValue::TypeArray || beacons[i].size() != 2)
-        throw std::invalid_argument("~lbl_beacons[" + std::to_string(i) + "] must be [x, y]");
-      auto num = [&](XmlRpc::XmlRpcValue& v) {
-        if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<double>(static_cast<int>(v));
-        if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(v);
-        throw std::invalid_argument("~lbl_beacons[" + std::to_string(i) + "] is not numeric");
-      };
-      c.lbl_beacons.emplace_back(num(beacons[i][0]), num(beacons[i][1]));
+  p.get("sources", &c.sources);
+  if (const YAML::Node beacons = p.node("lbl_beacons")) {
+    const std::string w = p.where("lbl_beacons");
+    if (!beacons.IsSequence()) vehicle_sims::configError(w, "expected a list of [x, y], got " + vehicle_sims::describeYaml(beacons));
+    for (std::size_t i = 0; i < beacons.size(); ++i) {
+      const std::string wi = w + "[" + std::to_string(i) + "]";
+      const auto xy = vehicle_sims::valueAs<std::vector<double>>(beacons[i], wi);
+      if (xy.size() != 2) vehicle_sims::configError(wi, "expected [x, y], got " + std::to_string(xy.size()) + " numbers");
+      c.lbl_beacons.emplace_back(xy[0], xy[1]);
     }
   }
-  param(pnh, "lead_index", c.lead_index);
-  param(pnh, "ping_period_s", c.ping_period_s);
-  param(pnh, "first_ping_s", c.first_ping_s);
-  param(pnh, "lockstep", c.lockstep);
-  param(pnh, "hold_client", c.hold_client);
+  p.get("lead_index", &c.lead_index);
+  p.get("ping_period_s", &c.ping_period_s);
+  p.get("first_ping_s", &c.first_ping_s);
+  p.get("lockstep", &c.lockstep);
+  p.get("hold_client", &c.hold_client);
   int seed = static_cast<int>(c.seed);
-  param(pnh, "seed", seed);
+  p.get("seed", &seed);
   c.seed = static_cast<std::uint64_t>(seed);
-  param(pnh, "detection_dof", c.detection_dof);
-  param(pnh, "detection_prior", c.detection_prior);
+  p.get("detection_dof", &c.detection_dof);
+  p.get("detection_prior", &c.detection_prior);
   auto& a = c.acoustics;
-  param(pnh, "acoustics/frequency_khz", a.frequency_khz);
-  param(pnh, "acoustics/power_w", a.power_w);
-  param(pnh, "acoustics/temperature_c", a.temperature_c);
-  param(pnh, "acoustics/salinity_ppt", a.salinity_ppt);
-  param(pnh, "acoustics/ph", a.ph);
-  param(pnh, "acoustics/depth_m", a.depth_m);
-  param(pnh, "acoustics/noise_level_db", a.noise_level_db);
-  param(pnh, "acoustics/transition_range_m", a.transition_range_m);
-  param(pnh, "acoustics/broadside_ts_db", a.target.broadside_ts_db);
+  p.get("acoustics.frequency_khz", &a.frequency_khz);
+  p.get("acoustics.power_w", &a.power_w);
+  p.get("acoustics.temperature_c", &a.temperature_c);
+  p.get("acoustics.salinity_ppt", &a.salinity_ppt);
+  p.get("acoustics.ph", &a.ph);
+  p.get("acoustics.depth_m", &a.depth_m);
+  p.get("acoustics.noise_level_db", &a.noise_level_db);
+  p.get("acoustics.transition_range_m", &a.transition_range_m);
+  p.get("acoustics.broadside_ts_db", &a.target.broadside_ts_db);
   std::string spreading = toString(a.spreading), aspect;
-  param(pnh, "acoustics/spreading", spreading);
+  p.get("acoustics.spreading", &spreading);
   a.spreading = spreadingFromString(spreading);
-  if (pnh.getParam("acoustics/aspect_model", aspect)) a.target.aspect_model = aspectModelFromString(aspect);
+  if (p.get("acoustics.aspect_model", &aspect)) a.target.aspect_model = aspectModelFromString(aspect);
   auto& ch = c.channel;
-  param(pnh, "channel/sound_speed_mps", ch.sound_speed_mps);
-  param(pnh, "channel/range_sigma_m", ch.range_sigma_m);
-  param(pnh, "channel/max_range_m", ch.max_range_m);
-  param(pnh, "channel/comm_snr_threshold_db", ch.comm_snr_threshold_db);
-  param(pnh, "channel/modem_latency_s", ch.modem_latency_s);
+  p.get("channel.sound_speed_mps", &ch.sound_speed_mps);
+  p.get("channel.range_sigma_m", &ch.range_sigma_m);
+  p.get("channel.max_range_m", &ch.max_range_m);
+  p.get("channel.comm_snr_threshold_db", &ch.comm_snr_threshold_db);
+  p.get("channel.modem_latency_s", &ch.modem_latency_s);
   a.validate();
   ch.validate();
   const std::size_t n = c.lbl_beacons.empty() ? c.sources.size() : c.lbl_beacons.size();
