@@ -7,8 +7,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(catkin REQUIRED COMPONENTS geometry_msgs mrobot_msgs nav_msgs roscpp roslib search_planner std_msgs tf2
-  tf2_geometry_msgs tf2_ros vehicle_sims)
+# ROS-free but for roslib (defaultConfigDir, in tracking_planner_paths): no node, no message.
+find_package(catkin REQUIRED COMPONENTS roslib search_planner vehicle_sims)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(benchmark QUIET)
@@ -16,7 +16,7 @@ find_package(benchmark QUIET)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_paths
-  CATKIN_DEPENDS geometry_msgs mrobot_msgs nav_msgs roscpp roslib search_planner std_msgs vehicle_sims
+  CATKIN_DEPENDS roslib search_planner vehicle_sims
   DEPENDS EIGEN3
 )
 

@@ -9,15 +9,7 @@
   <maintainer email="mrobot@example.org">mrobot developers</maintainer>
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
-  <depend>roscpp</depend>
   <depend>roslib</depend>
-  <depend>mrobot_msgs</depend>
-  <depend>nav_msgs</depend>
-  <depend>tf2</depend>
-  <depend>tf2_geometry_msgs</depend>
-  <depend>tf2_ros</depend>
-  <depend>geometry_msgs</depend>
-  <depend>std_msgs</depend>
   <depend>search_planner</depend>
   <depend>vehicle_sims</depend>
   <depend>eigen</depend>
@@ -25,8 +17,6 @@
   <depend>boost</depend>
   <build_depend>benchmark</build_depend>
   <test_depend>gtest</test_depend>
-  <test_depend>rosunit</test_depend>
-  <test_depend>rostest</test_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
 </package>

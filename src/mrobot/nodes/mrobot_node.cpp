@@ -21,7 +21,13 @@ int main(int argc, char** argv) {
                                                         << " is missing (survey | search | tracking)");
     return 1;
   }
-  std::unique_ptr<mrobot::MissionRos> m = mrobot::makeMission(mission, nh, pnh);
+  std::unique_ptr<mrobot::MissionRos> m;
+  try {
+    m = mrobot::makeMission(mission, nh, pnh);
+  } catch (const std::invalid_argument& e) {  // a mistyped parameter the mission reads before its config
+    ROS_ERROR_STREAM("mrobot_node: " << e.what());
+    return 1;
+  }
   if (!m) {
     ROS_ERROR_STREAM("mrobot_node: unknown mission '" << mission << "' (~mission: survey | search | tracking)");
     return 1;

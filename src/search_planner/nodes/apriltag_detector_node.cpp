@@ -30,7 +30,8 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/image_encodings.h>
 
-#include "search_planner/ros/grid_params.h"
+#include "search_planner/search_grid.h"
+#include "vehicle_sims/ros/param_tree.h"
 #include "search_planner/camera_apriltag_detector.h"
 #include "search_planner/camera_look_trigger.h"
 #include "search_planner/camera_sensor.h"
@@ -55,41 +56,42 @@ struct QueuedImage {
 class AprilTagDetectorNode {
  public:
   AprilTagDetectorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh) {
-    pnh.param<std::string>("vehicle", vehicle_, "uuv1");
+    const vehicle_sims::ParamSource p = vehicle_sims::paramSource(pnh);
+    p.get("vehicle", &vehicle_);
     // relative names (remap to rename): the vehicle's navigation solution, the detections
     const std::string odom_topic = vehicle_ + "/odom";
     const std::string detections_topic = "search/detections";
-    pnh.param<std::string>("look_trigger", look_trigger_, "every_image");
+    p.get("look_trigger", &look_trigger_);
     if (look_trigger_ != "every_image" && look_trigger_ != "waypoints")
       throw std::invalid_argument("look_trigger = '" + look_trigger_ + "' must be every_image or waypoints");
-    pnh.param("max_pose_wait_s", max_pose_wait_s_, 0.5);
-    pnh.param("max_pose_gap_s", max_pose_gap_s_, 1.0);
+    p.get("max_pose_wait_s", &max_pose_wait_s_);
+    p.get("max_pose_gap_s", &max_pose_gap_s_);
     int queue = 10;
-    pnh.param("queue_size", queue, 10);
+    p.get("queue_size", &queue);
     if (!(max_pose_wait_s_ >= 0.0) || !(max_pose_gap_s_ > 0.0) || queue < 1)
       throw std::invalid_argument("max_pose_wait_s must be >= 0, max_pose_gap_s > 0 and queue_size >= 1");
     queue_size_ = static_cast<std::size_t>(queue);
 
-    grid_ = sp::loadSearchGrid(pnh);  // throws naming the bad field
+    grid_ = sp::loadSearchGrid(p);  // throws naming the bad field
 
     sp::AprilTagDetectorConfig dc;
-    pnh.param("family", dc.family, dc.family);
-    pnh.param("max_hamming", dc.max_hamming, dc.max_hamming);
-    pnh.param("min_decision_margin", dc.min_decision_margin, dc.min_decision_margin);
-    pnh.param("quad_decimate", dc.quad_decimate, dc.quad_decimate);
-    pnh.param("quad_sigma", dc.quad_sigma, dc.quad_sigma);
-    pnh.param("refine_edges", dc.refine_edges, dc.refine_edges);
-    pnh.param("decode_sharpening", dc.decode_sharpening, dc.decode_sharpening);
-    pnh.param("nthreads", dc.nthreads, dc.nthreads);
+    p.get("family", &dc.family);
+    p.get("max_hamming", &dc.max_hamming);
+    p.get("min_decision_margin", &dc.min_decision_margin);
+    p.get("quad_decimate", &dc.quad_decimate);
+    p.get("quad_sigma", &dc.quad_sigma);
+    p.get("refine_edges", &dc.refine_edges);
+    p.get("decode_sharpening", &dc.decode_sharpening);
+    p.get("nthreads", &dc.nthreads);
     detector_ = std::make_unique<sp::AprilTagDetector>(dc);
 
     double floor = 1e-3;
-    pnh.param("probability_floor", floor, floor);
+    p.get("probability_floor", &floor);
     std::vector<double> cs, cd, cf;
     // all three are read, so that a calibration given in part is an error naming what is missing
-    const bool has_snr = pnh.getParam("calibration/snr", cs);
-    const bool has_p_d = pnh.getParam("calibration/p_d", cd);
-    const bool has_p_f = pnh.getParam("calibration/p_f", cf);
+    const bool has_snr = p.get("calibration.snr", &cs);
+    const bool has_p_d = p.get("calibration.p_d", &cd);
+    const bool has_p_f = p.get("calibration.p_f", &cf);
     if (has_snr || has_p_d || has_p_f)
       op_ = std::make_unique<sp::CameraOperatingPoint>(cs, cd, cf, floor);  // all three or a named error
     else
@@ -225,7 +227,7 @@ class AprilTagDetectorNode {
   }
 
   ros::NodeHandle nh_;
-  std::string vehicle_;
+  std::string vehicle_ = "uuv1";
   std::string look_trigger_ = "every_image";
   sp::WaypointLookTrigger trigger_;
   std::deque<ros::Time> armed_;

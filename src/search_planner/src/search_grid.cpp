@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -72,11 +73,11 @@ std::vector<double> readYaml(const std::string& path, GridConfig& grid) {
   const YAML::Node root = vehicle_sims::loadYamlFile(path, "env file");
   if (!root || root.IsNull()) throw std::invalid_argument("env file " + path + ": empty");
   if (!root.IsMap()) throw std::invalid_argument(yamlAt(path, root) + ": top level must be a map");
-  vehicle_sims::readKey(root, "nx", grid.nx, "env file " + path);
-  vehicle_sims::readKey(root, "ny", grid.ny, "env file " + path);
-  vehicle_sims::readKey(root, "cell_size_m", grid.cell_size_m, "env file " + path);
-  vehicle_sims::readKey(root, "origin_x_m", grid.origin_x_m, "env file " + path);
-  vehicle_sims::readKey(root, "origin_y_m", grid.origin_y_m, "env file " + path);
+  vehicle_sims::readKey(root, "nx", grid.nx, "env file " + path + ":");
+  vehicle_sims::readKey(root, "ny", grid.ny, "env file " + path + ":");
+  vehicle_sims::readKey(root, "cell_size_m", grid.cell_size_m, "env file " + path + ":");
+  vehicle_sims::readKey(root, "origin_x_m", grid.origin_x_m, "env file " + path + ":");
+  vehicle_sims::readKey(root, "origin_y_m", grid.origin_y_m, "env file " + path + ":");
   const YAML::Node list = root["snr"];
   if (!list || !list.IsSequence()) throw std::invalid_argument("env file " + path + ": missing list 'snr'");
   std::vector<double> snr;
@@ -218,6 +219,24 @@ std::vector<std::uint8_t> placeTargets(int cell_count, std::uint64_t seed, doubl
   std::vector<std::uint8_t> truth(static_cast<std::size_t>(cell_count));
   for (auto& t : truth) t = uniform01(rng()) < occupancy_prior ? 1 : 0;
   return truth;
+}
+
+std::unique_ptr<SearchGrid> loadSearchGrid(const vehicle_sims::ParamSource& p) {
+  GridConfig g;
+  p.get("nx", &g.nx);
+  p.get("ny", &g.ny);
+  p.get("cell_size_m", &g.cell_size_m);
+  p.get("origin_x_m", &g.origin_x_m);
+  p.get("origin_y_m", &g.origin_y_m);
+  std::vector<double> snr;
+  if (p.get("snr", &snr)) {
+    if (snr.size() == 1) snr.assign(static_cast<std::size_t>(std::max(0, g.nx * g.ny)), snr[0]);
+  } else {
+    std::string env = "snr3";
+    p.get("snr_env", &env);
+    snr = makeSnrMap(env, g);
+  }
+  return std::make_unique<SearchGrid>(g, snr);
 }
 
 }  // namespace search_planner

@@ -530,10 +530,13 @@ TEST(SearchGrid, BadMapFilesNameFileRowAndColumn) {
   const std::string empty = writeTemp("empty.csv", "");
   EXPECT_NE(mapError(empty).find("empty"), std::string::npos) << mapError(empty);
   const std::string yaml = writeTemp("types.yaml", "nx: 2\nny: 1\nsnr: [1, abc]\n");
-  EXPECT_NE(mapError(yaml).find("types.yaml: row 3, column"), std::string::npos) << mapError(yaml);
+  EXPECT_NE(mapError(yaml).find("types.yaml (snr[1]"), std::string::npos) << mapError(yaml);
+  EXPECT_NE(mapError(yaml).find("expected a finite number, got 'abc' (line 3, column"), std::string::npos)
+      << mapError(yaml);
   EXPECT_NE(mapError(yaml).find("snr[1]"), std::string::npos) << mapError(yaml);
   const std::string yaml2 = writeTemp("types2.yaml", "nx: [1]\nsnr: [1, 2]\n");
-  EXPECT_NE(mapError(yaml2).find("nx has the wrong type"), std::string::npos) << mapError(yaml2);
+  EXPECT_NE(mapError(yaml2).find("types2.yaml: nx: expected an integer, got a list (line 1"), std::string::npos)
+      << mapError(yaml2);
 }
 
 TEST(SearchGrid, CapsOnSizeAndCell) {

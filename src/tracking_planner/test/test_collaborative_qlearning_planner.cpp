@@ -325,7 +325,7 @@ TEST(PlannerConfig, BadKeysAndValuesThrowNamingTheKey) {
       EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
     }
   };
-  expectThrowNaming("{gama: 0.5}", "planner.gama");
+  expectThrowNaming("{gama: 0.5}", "planner: unknown key 'gama'");
   expectThrowNaming("{epsilon: lots}", "planner.epsilon");
   expectThrowNaming("{alpha: 1.5}", "alpha");
   expectThrowNaming("{max_lookahead: 0}", "num_levels");
@@ -364,7 +364,7 @@ TEST(PlannerConfig, PriorFollowsTheMissionUnlessTheSectionSetsIt) {
     tp::applyPlannerSection(YAML::Load("{gama: 0.5}"), m.planner_config, "trials.yaml: overrides.planner");
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("overrides.planner.gama"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("overrides.planner: unknown key 'gama'"), std::string::npos) << e.what();
   }
 }
 

@@ -7,11 +7,13 @@
 namespace vehicle_sims {
 
 void configError(const std::string& where, const std::string& what) {
-  throw std::invalid_argument(where.empty() ? what : where + ": " + what);
+  if (where.empty()) throw std::invalid_argument(what);
+  throw std::invalid_argument(where.back() == ':' ? where + " " + what : where + ": " + what);
 }
 
 std::string keyPath(const std::string& where, const std::string& key) {
-  return where.empty() ? key : where + "." + key;
+  if (where.empty()) return key;
+  return where.back() == ':' ? where + " " + key : where + "." + key;
 }
 
 namespace {

@@ -9,11 +9,13 @@ namespace mrobot {
 
 SearchParams loadSearchParams(const ros::NodeHandle& pnh) {
   SearchParams p;
+  const vehicle_sims::ParamSource s = vehicle_sims::paramSource(pnh);
   std::string file;
-  if (pnh.getParam("config", file) && !file.empty()) {
+  if (s.get("config", &file) && !file.empty()) {
     p.config = search_planner::loadMissionConfig(file, p.config);
   }
-  if (pnh.getParam("overlay", file) && !file.empty()) {
+  file.clear();
+  if (s.get("overlay", &file) && !file.empty()) {
     p.config = search_planner::loadMissionConfig(file, p.config);
   }
   const std::string server = vehicle_sims::getParamTree(pnh, "search");
@@ -24,24 +26,21 @@ SearchParams loadSearchParams(const ros::NodeHandle& pnh) {
       throw std::invalid_argument(pnh.resolveName("search") + ": " + e.what());
     }
   }
-  pnh.getParam("env", p.config.env);
-  pnh.getParam("planner", p.config.planner);
+  s.get("env", &p.config.env);
+  s.get("planner", &p.config.planner);
   int seed = 1;
-  if (pnh.getParam("seed", seed)) {
-    if (seed < 0) throw std::invalid_argument(pnh.resolveName("seed") + " must be >= 0, got " + std::to_string(seed));
-  }
+  s.get("seed", &seed);
+  if (seed < 0) vehicle_sims::configError(s.where("seed"), "must be >= 0, got " + std::to_string(seed));
   p.seed = static_cast<std::uint64_t>(seed);
-  pnh.getParam("reward_gain", p.config.qlearning.reward_gain);
-  pnh.getParam("gamma", p.config.qlearning.gamma);
-  pnh.getParam("vehicle", p.vehicle);
-  pnh.getParam("depth_m", p.depth_m);
-  pnh.getParam("acceptance_radius_m", p.acceptance_radius_m);
-  if (p.vehicle.empty()) throw std::invalid_argument(pnh.resolveName("vehicle") + " must not be empty");
-  if (!std::isfinite(p.depth_m) || p.depth_m < 0.0)
-    throw std::invalid_argument(pnh.resolveName("depth_m") + " must be a finite depth >= 0 m");
-  if (!std::isfinite(p.acceptance_radius_m) || p.acceptance_radius_m <= 0.0 ||
-      p.acceptance_radius_m >= 0.5 * p.config.grid.cell_size_m)
-    throw std::invalid_argument(pnh.resolveName("acceptance_radius_m") + " must be in (0, cell_size_m / 2)");
+  s.get("reward_gain", &p.config.qlearning.reward_gain);
+  s.get("gamma", &p.config.qlearning.gamma);
+  s.get("vehicle", &p.vehicle);
+  s.get("depth_m", &p.depth_m);
+  s.get("acceptance_radius_m", &p.acceptance_radius_m);
+  if (p.vehicle.empty()) vehicle_sims::configError(s.where("vehicle"), "must not be empty");
+  if (p.depth_m < 0.0) vehicle_sims::configError(s.where("depth_m"), "must be a finite depth >= 0 m");
+  if (p.acceptance_radius_m <= 0.0 || p.acceptance_radius_m >= 0.5 * p.config.grid.cell_size_m)
+    vehicle_sims::configError(s.where("acceptance_radius_m"), "must be in (0, cell_size_m / 2)");
   search_planner::validate(p.config);
   return p;
 }

@@ -59,9 +59,10 @@ TrackingMissionRos::TrackingMissionRos(const ros::NodeHandle& nh, const ros::Nod
   payout_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("tracking/payout", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("tracking/markers", 2, true);
   path_pub_ = nh_.advertise<nav_msgs::Path>("tracking/estimate_path", 1, true);
-  pnh_.param("lockstep", lockstep_, lockstep_);
-  pnh_.param("hold_client", hold_client_, hold_client_);
-  pnh_.param("channel_client", channel_client_, channel_client_);
+  const vehicle_sims::ParamSource params = vehicle_sims::paramSource(pnh_);  // (a mistyped one: mrobot_node exits 1)
+  params.get("lockstep", &lockstep_);
+  params.get("hold_client", &hold_client_);
+  params.get("channel_client", &channel_client_);
   if (lockstep_) {
     hold_.advertise(nh_, hold_client_);
     hold_sub_ = nh_.subscribe("sim_clock/hold", 100, &TrackingMissionRos::onHold, this, lockstepHints());
@@ -74,7 +75,7 @@ TrackingMissionRos::TrackingMissionRos(const ros::NodeHandle& nh, const ros::Nod
     ROS_ERROR_STREAM_NAMED("tracking", "mrobot tracking: rejected configuration: " << fault_);
   }
   double period_s = 1.0;
-  pnh_.param("timer_period_s", period_s, period_s);
+  params.get("timer_period_s", &period_s);
   if (!(period_s > 0.0)) period_s = 1.0;
   if (lockstep_) {
     // Polls on wall time: the clock waits for this node, so a sim-time timer would never fire.
@@ -91,7 +92,7 @@ void TrackingMissionRos::connectTeam() {
   std::vector<std::string> names;
   if (config_.solution == tracking_planner::Solution::kUuv) {
     names = {"uuv1", "uuv2", "uuv3"};
-    pnh_.param("team", names, names);
+    vehicle_sims::paramSource(pnh_).get("team", &names);
   } else {
     for (std::size_t i = 0; i < config_.sensor_positions.size(); ++i) names.push_back("lbl" + std::to_string(i + 1));
   }
@@ -121,15 +122,16 @@ void TrackingMissionRos::connectTeam() {
 }
 
 void TrackingMissionRos::configure() {
+  const vehicle_sims::ParamSource params = vehicle_sims::paramSource(pnh_);
   std::string trials_file = tracking_planner::defaultConfigDir() + "/trials.yaml";
-  pnh_.param("trials_file", trials_file, trials_file);
+  params.get("trials_file", &trials_file);
   int trial = -1;
-  if (!pnh_.getParam("trial", trial)) throw std::invalid_argument(pnh_.resolveName("trial") + " is required");
+  if (!params.get("trial", &trial)) vehicle_sims::configError(pnh_.getNamespace(), "missing key 'trial'");
   std::string solution = "uuv";
-  pnh_.param("solution", solution, solution);
+  params.get("solution", &solution);
   int seed = 1;
-  pnh_.param("seed", seed, seed);
-  if (seed < 0) throw std::invalid_argument(pnh_.resolveName("seed") + " must be >= 0");
+  params.get("seed", &seed);
+  if (seed < 0) vehicle_sims::configError(params.where("seed"), "must be >= 0");
   seed_ = static_cast<std::uint64_t>(seed);
   const tracking_planner::TrialSet set = tracking_planner::loadTrials(trials_file);
   // the world's coordinates are its datum's frame (Bedford Basin: `basin`, rotated in ENU map)
@@ -137,22 +139,20 @@ void TrackingMissionRos::configure() {
   map_odom_.setTargetFrame(frame_);
   config_ = set.byId(trial).forSolution(tracking_planner::solutionFromString(solution));
   double max_duration_s = 0.0;
-  pnh_.param("max_duration_s", max_duration_s, max_duration_s);
-  if (!std::isfinite(max_duration_s) || max_duration_s < 0.0)
-    throw std::invalid_argument(pnh_.resolveName("max_duration_s") + " must be >= 0 (0 = the trial's)");
+  params.get("max_duration_s", &max_duration_s);
+  if (max_duration_s < 0.0) vehicle_sims::configError(params.where("max_duration_s"), "must be >= 0 (0 = the trial's)");
   // A shortened mission is the trial with a smaller cap: the engine (and the target's legs)
   // see the same config as a batch run with the same cap.
   if (max_duration_s > 0.0) config_.max_duration_s = std::min(config_.max_duration_s, max_duration_s);
   config_.validate();
   vehicle_sims::setParamTree(pnh_, "tracking", tracking_planner::dumpMissionConfig(config_));  // the effective trial
-  pnh_.param("report_window_s", lead_options_.report_window_s, lead_options_.report_window_s);
-  pnh_.param("stall_timeout_s", lead_options_.stall_timeout_s, lead_options_.stall_timeout_s);
-  pnh_.param("wait_for_scenario", wait_for_scenario_, wait_for_scenario_);
-  pnh_.param("particles_published", particles_published_, particles_published_);
-  pnh_.param("visual_period_s", visual_period_s_, visual_period_s_);
-  if (!std::isfinite(visual_period_s_) || visual_period_s_ < 0.0)
-    throw std::invalid_argument(pnh_.resolveName("visual_period_s") + " must be >= 0 (got " +
-                                std::to_string(visual_period_s_) + ")");
+  params.get("report_window_s", &lead_options_.report_window_s);
+  params.get("stall_timeout_s", &lead_options_.stall_timeout_s);
+  params.get("wait_for_scenario", &wait_for_scenario_);
+  params.get("particles_published", &particles_published_);
+  params.get("visual_period_s", &visual_period_s_);
+  if (visual_period_s_ < 0.0)
+    vehicle_sims::configError(params.where("visual_period_s"), "must be >= 0 (got " + std::to_string(visual_period_s_) + ")");
   if (lockstep_ && !wait_for_scenario_)
     throw std::invalid_argument(pnh_.resolveName("lockstep") + " needs " + pnh_.resolveName("wait_for_scenario"));
 
@@ -165,7 +165,7 @@ void TrackingMissionRos::configure() {
   range_sub_ = nh_.subscribe("ranges", 1000, &TrackingMissionRos::onRange, this, lockstepHints());
   // evaluation only (the error reported in the status), never planning: the target's truth
   bool evaluate = true;
-  pnh_.param("evaluate", evaluate, evaluate);
+  params.get("evaluate", &evaluate);
   if (evaluate)
     truth_sub_ = nh_.subscribe("target/ground_truth/odom", 10, &TrackingMissionRos::onTruth, this, lockstepHints());
   scenario_sub_ = nh_.subscribe("tracking/scenario_start", 1, &TrackingMissionRos::onScenario, this);

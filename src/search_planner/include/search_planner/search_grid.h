@@ -2,8 +2,11 @@
 // Search area: an nx x ny grid of square cells with a per-cell SNR map (thesis ch. 4.3).
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "vehicle_sims/param_source.h"
 
 namespace search_planner {
 /// Cap on the grid's cell count (64 x 64): the planners' tables grow with cells^2 per replan.
@@ -73,6 +76,15 @@ std::vector<double> makeSnrMap(const std::string& env, GridConfig& grid);
 
 /// makeSnrMap() wrapped into a SearchGrid.
 SearchGrid makeSearchGrid(const std::string& env, const GridConfig& grid = GridConfig());
+
+/**
+ * The search grid of a camera node from its parameters (the ROS layer's private tree,
+ * vehicle_sims/ros/param_tree.h): nx, ny, cell_size_m, origin_x_m, origin_y_m, and the
+ * per-cell SNR as `snr` (a list of nx * ny values, or of one value for every cell) or `snr_env` (an environment
+ * name for makeSnrMap, default snr3).
+ * @throws std::invalid_argument naming the mistyped key or the bad field
+ */
+std::unique_ptr<SearchGrid> loadSearchGrid(const vehicle_sims::ParamSource& p);
 
 /**
  * Seeded hidden-target placement: each cell is occupied independently with probability

@@ -30,7 +30,8 @@ namespace vehicle_sims {
 /** Throws std::invalid_argument("<where>: <what>"). */
 [[noreturn]] void configError(const std::string& where, const std::string& what);
 
-/** "<where>.<key>", or `key` alone when `where` is empty. */
+/** "<where>.<key>"; "<where> <key>" when `where` ends in ':' (a file: "env file a.yaml:");
+ *  `key` alone when `where` is empty. */
 std::string keyPath(const std::string& where, const std::string& key);
 
 /** A YAML value as an error message shows it: 'text', a list, a map, nothing; with its place
@@ -55,6 +56,8 @@ const char* kindOf() {
     return "a string";
   } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
     return "a list of strings";
+  } else if constexpr (std::is_same_v<T, std::vector<int>>) {
+    return "a list of integers";
   } else {
     static_assert(std::is_same_v<T, std::vector<double>>, "a config value is a scalar or a list of them");
     return "a list of finite numbers";
@@ -62,7 +65,7 @@ const char* kindOf() {
 }
 
 /**
- * `n` as T (bool, an integer type, double, std::string, or a std::vector of double or
+ * `n` as T (bool, an integer type, double, std::string, or a std::vector of double, int or
  * std::string); a number must be finite (NaN and inf are refused).
  * @throws std::invalid_argument "<where>: expected <kind>, got <n>"
  */

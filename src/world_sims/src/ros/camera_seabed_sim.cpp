@@ -5,7 +5,8 @@
 #include <cv_bridge/cv_bridge.h>
 #include <sensor_msgs/image_encodings.h>
 
-#include "search_planner/ros/grid_params.h"
+#include "search_planner/search_grid.h"
+#include "vehicle_sims/ros/param_tree.h"
 
 #include "vehicle_sims/angles.h"
 
@@ -15,37 +16,38 @@ namespace world_sims {
 
 // Flat parameter reads (grid, targets, camera) and then the topics: long, not complex.
 CameraSeabedSim::CameraSeabedSim(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh) {
-  pnh.param<std::string>("vehicle", vehicle_, "uuv1");
+  const vehicle_sims::ParamSource p = vehicle_sims::paramSource(pnh);
+  p.get("vehicle", &vehicle_);
 
-  grid_ = sp::loadSearchGrid(pnh);  // throws naming the bad field
+  grid_ = sp::loadSearchGrid(p);  // throws naming the bad field
 
   int seed = 1;
-  pnh.param("seed", seed, 1);
+  p.get("seed", &seed);
   seed_ = static_cast<std::uint64_t>(seed);
   occupied_.assign(static_cast<std::size_t>(grid_->cellCount()), 0);
   std::vector<int> cells;
-  if (pnh.getParam("target_cells", cells)) {
+  if (p.get("target_cells", &cells)) {
     for (int c : cells) {
       grid_->checkCell(c);  // std::out_of_range naming the cell
       occupied_[static_cast<std::size_t>(c)] = 1;
     }
   } else {
     double prior = 0.5;
-    pnh.param("occupancy_prior", prior, 0.5);
+    p.get("occupancy_prior", &prior);
     occupied_ = sp::placeTargets(grid_->cellCount(), seed_, prior);
   }
 
   sp::CameraConfig& c = camera_;
   double hfov_deg = c.hfov_rad * 180.0 / vehicle_sims::kPi;
-  pnh.param("camera/width_px", c.width_px, c.width_px);
-  pnh.param("camera/height_px", c.height_px, c.height_px);
-  pnh.param("camera/altitude_m", c.altitude_m, c.altitude_m);
-  pnh.param("camera/hfov_deg", hfov_deg, hfov_deg);
+  p.get("camera.width_px", &c.width_px);
+  p.get("camera.height_px", &c.height_px);
+  p.get("camera.altitude_m", &c.altitude_m);
+  p.get("camera.hfov_deg", &hfov_deg);
   c.hfov_rad = hfov_deg * vehicle_sims::kPi / 180.0;
-  pnh.param("camera/tag_size_m", c.tag_size_m, c.tag_size_m);
-  pnh.param("camera/noise_sigma_at_snr1", c.noise_sigma_at_snr1, c.noise_sigma_at_snr1);
-  pnh.param("camera/contrast_snr_half", c.contrast_snr_half, c.contrast_snr_half);
-  pnh.param("camera/blur_sigma_max_px", c.blur_sigma_max_px, c.blur_sigma_max_px);
+  p.get("camera.tag_size_m", &c.tag_size_m);
+  p.get("camera.noise_sigma_at_snr1", &c.noise_sigma_at_snr1);
+  p.get("camera.contrast_snr_half", &c.contrast_snr_half);
+  p.get("camera.blur_sigma_max_px", &c.blur_sigma_max_px);
   // Same rendering (and per-look seeding) as the batch harness's CameraSensor.
   sensor_ = std::make_unique<sp::CameraSensor>(*grid_, occupied_, seed_, c, sp::AprilTagDetectorConfig(),
                                                sp::defaultCameraOperatingPoint());

@@ -56,7 +56,7 @@ class CameraSeabedSim {
   sensor_msgs::CameraInfo cameraInfo(const std_msgs::Header& header) const;
 
   ros::NodeHandle nh_;
-  std::string vehicle_;
+  std::string vehicle_ = "uuv1";
   std::unique_ptr<search_planner::SearchGrid> grid_;
   search_planner::CameraConfig camera_;
   std::unique_ptr<search_planner::CameraSensor> sensor_;

@@ -1,6 +1,7 @@
 #include "search_sensor.h"
 
 #include <mrobot_msgs/CellDetection.h>
+#include <vehicle_sims/ros/param_tree.h>
 #include <vehicle_sims/waypoint_validation.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -9,21 +10,25 @@
 
 namespace world_sims {
 SearchSensorNode::SearchSensorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-  pnh.param<std::string>("uuv", uuv_, "uuv1");
-  pnh.param<std::string>("frame_id", frame_id_, "map");
-  pnh.param("default_acceptance_radius_m", default_radius_m_, 5.0);
-  if (!(default_radius_m_ > 0.0)) throw std::invalid_argument("~default_acceptance_radius_m: must be > 0");
+  const vehicle_sims::ParamSource p = vehicle_sims::paramSource(pnh);
+  uuv_ = "uuv1";
+  frame_id_ = "map";
+  default_radius_m_ = 5.0;
+  p.get("uuv", &uuv_);
+  p.get("frame_id", &frame_id_);
+  p.get("default_acceptance_radius_m", &default_radius_m_);
+  if (!(default_radius_m_ > 0.0)) vehicle_sims::configError(p.where("default_acceptance_radius_m"), "must be > 0");
   int seed = 0;
-  pnh.param("seed", seed, 0);
-  if (seed < 0) throw std::invalid_argument("~seed: must be >= 0");
+  p.get("seed", &seed);
+  if (seed < 0) vehicle_sims::configError(p.where("seed"), "must be >= 0");
   std::string config_file;
-  pnh.param<std::string>("config", config_file, "");
+  p.get("config", &config_file);
   config_ = config_file.empty() ? search_planner::MissionConfig() : search_planner::loadMissionConfig(config_file);
   std::string overlay_file;  // a second file laid over ~config (e.g. a smaller test grid)
-  pnh.param<std::string>("overlay", overlay_file, "");
+  p.get("overlay", &overlay_file);
   if (!overlay_file.empty()) config_ = search_planner::loadMissionConfig(overlay_file, config_);
-  pnh.param<std::string>("env", config_.env, config_.env);
-  pnh.param("target_prior", config_.target_prior, config_.target_prior);
+  p.get("env", &config_.env);
+  p.get("target_prior", &config_.target_prior);
   search_planner::validate(config_);
   grid_ = std::make_unique<search_planner::SearchGrid>(search_planner::makeSearchGrid(config_.env, config_.grid));
   const std::uint64_t s = static_cast<std::uint64_t>(seed);
