@@ -9,14 +9,16 @@ namespace {
 Vec2 vec2(const ParamSource& p, const std::string& key, const Vec2& def) {
   std::vector<double> v;
   if (!p.get(key, &v)) return def;
-  if (v.size() != 2) vehicle_sims::configError(p.where(key), "expected a list [x, y], got " + std::to_string(v.size()) + " numbers");
+  if (v.size() != 2)
+    vehicle_sims::configError(p.where(key), "expected a list [x, y], got " + std::to_string(v.size()) + " numbers");
   return Vec2(v[0], v[1]);
 }
 
 Vec3 vec3(const ParamSource& p, const std::string& key, const Vec3& def) {
   std::vector<double> v;
   if (!p.get(key, &v)) return def;
-  if (v.size() != 3) vehicle_sims::configError(p.where(key), "expected a list [x, y, z], got " + std::to_string(v.size()) + " numbers");
+  if (v.size() != 3)
+    vehicle_sims::configError(p.where(key), "expected a list [x, y, z], got " + std::to_string(v.size()) + " numbers");
   return Vec3(v[0], v[1], v[2]);
 }
 
@@ -127,10 +129,8 @@ BatchVehicle loadBatchVehicle(const ParamSource& p, const std::string& type) {
   p.get(type + ".dead_reckoning.drift_fraction", &v.drift_fraction);
   p.get(type + ".dead_reckoning.direction_walk_rad_per_sqrt_m", &v.direction_walk);
   // (the reader refuses NaN and inf: what is left to check are the signs)
-  if (!(v.cruise_speed_mps > 0.0))
-    vehicle_sims::configError(p.where(type + ".cruise_speed_mps"), "must be > 0");
-  if (!(v.max_turn_rate_rad_s > 0.0))
-    vehicle_sims::configError(p.where(type + ".max_turn_rate_rad_s"), "must be > 0");
+  if (!(v.cruise_speed_mps > 0.0)) vehicle_sims::configError(p.where(type + ".cruise_speed_mps"), "must be > 0");
+  if (!(v.max_turn_rate_rad_s > 0.0)) vehicle_sims::configError(p.where(type + ".max_turn_rate_rad_s"), "must be > 0");
   if (!(v.drift_fraction >= 0.0))
     vehicle_sims::configError(p.where(type + ".dead_reckoning.drift_fraction"), "must be >= 0");
   if (!(v.direction_walk >= 0.0))

@@ -101,7 +101,8 @@ TEST_F(SurveyStudyCli, BadConfigsNamedNotAborted) {
       {"tank_uuv.yaml", "cruise_speed_mps: 0.3", "cruise_speed_mps: .nan", "uuv.cruise_speed_mps"},
       {"tank_uuv.yaml", "cruise_speed_mps: 0.3", "cruise_speed_mps: 0.0", "uuv.cruise_speed_mps"},
       {"tank_uuv.yaml", "cruise_speed_mps: 0.3", "cruise_speed_mps: -1.0", "uuv.cruise_speed_mps"},
-      {"tank_usv.yaml", "initial_pose: {x:", "initial_pose: {x: .nan, xx:", "tank_usv.yaml: initial_pose.x: expected a finite number"},
+      {"tank_usv.yaml",
+       "initial_pose: {x:", "initial_pose: {x: .nan, xx:", "tank_usv.yaml: initial_pose.x: expected a finite number"},
       {"mission.yaml", "width_px: 640", "width_px: 100000", "100000x"},
   };
   for (const auto& c : cases) {

@@ -77,7 +77,8 @@ void readQLearning(const YAML::Node& q, QLearningConfig& c) {
 MissionConfig overlay(const YAML::Node& root, const MissionConfig& base) {
   MissionConfig c = base;
   if (!root || root.IsNull()) return c;
-  if (!root.IsMap()) vehicle_sims::configError("", "top level: expected a map, got " + vehicle_sims::describeYaml(root));
+  if (!root.IsMap())
+    vehicle_sims::configError("", "top level: expected a map, got " + vehicle_sims::describeYaml(root));
   checkKeys(root, "",
             {"env", "target_prior", "planner", "sweeps", "segments", "start_cell", "start_heading_rad", "datum", "grid",
              "qlearning", "energy", "payout"});

@@ -87,7 +87,8 @@ void applyAcoustics(const YAML::Node& n, AcousticConfig& a, const std::string& w
   get(n, "noise_level_db", a.noise_level_db, w);
   get(n, "transition_range_m", a.transition_range_m, w);
   getOptional(n, "absorption_override_db_per_km", a.absorption_override_db_per_km, w);
-  if (n && n["spreading"]) a.spreading = spreadingFromString(vehicle_sims::valueAs<std::string>(n["spreading"], w + ".spreading"));
+  if (n && n["spreading"])
+    a.spreading = spreadingFromString(vehicle_sims::valueAs<std::string>(n["spreading"], w + ".spreading"));
   if (n && n["target"]) {
     const YAML::Node t = n["target"];
     const std::string wt = w + ".target";
@@ -96,7 +97,9 @@ void applyAcoustics(const YAML::Node& n, AcousticConfig& a, const std::string& w
     get(t, "beam_m", a.target.beam_m, wt);
     get(t, "draught_m", a.target.draught_m, wt);
     getOptional(t, "broadside_ts_db", a.target.broadside_ts_db, wt);
-    if (t["aspect_model"]) a.target.aspect_model = aspectModelFromString(vehicle_sims::valueAs<std::string>(t["aspect_model"], wt + ".aspect_model"));
+    if (t["aspect_model"])
+      a.target.aspect_model =
+          aspectModelFromString(vehicle_sims::valueAs<std::string>(t["aspect_model"], wt + ".aspect_model"));
   }
 }
 

@@ -60,7 +60,8 @@ void ParamSource::addNode(const YAML::Node& root, const std::string& name) { fla
 void ParamSource::flatten(const YAML::Node& n, const std::string& prefix, const std::string& document) {
   if (n.IsMap()) {
     for (const auto& kv : n) {
-      const std::string k = valueAs<std::string>(kv.first, document + ": " + (prefix.empty() ? "a key" : prefix + " (a key)"));
+      const std::string k =
+          valueAs<std::string>(kv.first, document + ": " + (prefix.empty() ? "a key" : prefix + " (a key)"));
       flatten(kv.second, prefix.empty() ? k : prefix + "." + k, document);
     }
   } else if (!prefix.empty()) {

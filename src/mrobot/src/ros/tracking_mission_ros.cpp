@@ -152,7 +152,8 @@ void TrackingMissionRos::configure() {
   params.get("particles_published", &particles_published_);
   params.get("visual_period_s", &visual_period_s_);
   if (visual_period_s_ < 0.0)
-    vehicle_sims::configError(params.where("visual_period_s"), "must be >= 0 (got " + std::to_string(visual_period_s_) + ")");
+    vehicle_sims::configError(params.where("visual_period_s"),
+                              "must be >= 0 (got " + std::to_string(visual_period_s_) + ")");
   if (lockstep_ && !wait_for_scenario_)
     throw std::invalid_argument(pnh_.resolveName("lockstep") + " needs " + pnh_.resolveName("wait_for_scenario"));
 

@@ -55,11 +55,13 @@ ChannelNodeConfig loadChannelNodeConfig(const ros::NodeHandle& pnh) {
   p.get("sources", &c.sources);
   if (const YAML::Node beacons = p.node("lbl_beacons")) {
     const std::string w = p.where("lbl_beacons");
-    if (!beacons.IsSequence()) vehicle_sims::configError(w, "expected a list of [x, y], got " + vehicle_sims::describeYaml(beacons));
+    if (!beacons.IsSequence())
+      vehicle_sims::configError(w, "expected a list of [x, y], got " + vehicle_sims::describeYaml(beacons));
     for (std::size_t i = 0; i < beacons.size(); ++i) {
       const std::string wi = w + "[" + std::to_string(i) + "]";
       const auto xy = vehicle_sims::valueAs<std::vector<double>>(beacons[i], wi);
-      if (xy.size() != 2) vehicle_sims::configError(wi, "expected [x, y], got " + std::to_string(xy.size()) + " numbers");
+      if (xy.size() != 2)
+        vehicle_sims::configError(wi, "expected [x, y], got " + std::to_string(xy.size()) + " numbers");
       c.lbl_beacons.emplace_back(xy[0], xy[1]);
     }
   }
