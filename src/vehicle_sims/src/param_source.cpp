@@ -65,7 +65,8 @@ void ParamSource::flatten(const YAML::Node& n, const std::string& prefix, const 
       flatten(kv.second, prefix.empty() ? k : prefix + "." + k, document);
     }
   } else if (!prefix.empty()) {
-    leaves_[prefix] = Leaf{n, document};
+    leaves_.erase(prefix);  // a later document overrides (erase + emplace: no Leaf assignment, which may throw)
+    leaves_.emplace(prefix, Leaf{n, document});
   }
 }
 

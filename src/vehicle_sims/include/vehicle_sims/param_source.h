@@ -71,22 +71,23 @@ const char* kindOf() {
  */
 template <typename T>
 T valueAs(const YAML::Node& n, const std::string& where) {
-  constexpr bool kList = IsList<T>::value;
-  bool ok = kList ? n.IsSequence() : n.IsScalar();
   T v{};
-  if (ok) {
-    try {
-      v = n.as<T>();
-    } catch (const YAML::Exception&) {
-      ok = false;
+  if constexpr (IsList<T>::value) {  // a list: each element checked, a bad one named by its index
+    if (!n.IsSequence()) configError(where, std::string("expected ") + kindOf<T>() + ", got " + describeYaml(n));
+    for (std::size_t i = 0; i < n.size(); ++i)
+      v.push_back(valueAs<typename T::value_type>(n[i], where + "[" + std::to_string(i) + "]"));
+  } else {
+    bool ok = n.IsScalar();
+    if (ok) {
+      try {
+        v = n.as<T>();
+      } catch (const YAML::Exception&) {
+        ok = false;
+      }
     }
+    if constexpr (std::is_floating_point_v<T>) ok = ok && std::isfinite(v);
+    if (!ok) configError(where, std::string("expected ") + kindOf<T>() + ", got " + describeYaml(n));
   }
-  if constexpr (std::is_floating_point_v<T>) {
-    ok = ok && std::isfinite(v);
-  } else if constexpr (std::is_same_v<T, std::vector<double>>) {
-    for (const double x : v) ok = ok && std::isfinite(x);
-  }
-  if (!ok) configError(where, std::string("expected ") + kindOf<T>() + ", got " + describeYaml(n));
   return v;
 }
 

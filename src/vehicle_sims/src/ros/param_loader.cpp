@@ -17,7 +17,7 @@ namespace {
  *  key reader (vehicle_sims/param_source.h). */
 class Node {
  public:
-  Node(YAML::Node v, std::string path) : v_(std::move(v)), path_(std::move(path)) {
+  Node(const YAML::Node& v, std::string path) : v_(v), path_(std::move(path)) {
     if (!v_.IsMap()) configError(where(), "expected a map, got " + describeYaml(v_));
   }
   bool has(const std::string& k) const { return static_cast<bool>(v_[k]); }
@@ -42,7 +42,7 @@ class Node {
   std::string path_;
 };
 
-void parsePose(Node n, Pose& p) {
+void parsePose(const Node& n, Pose& p) {
   n.allowOnly({"x", "y", "z", "yaw"});
   n.number("x", p.x);
   n.number("y", p.y);
@@ -50,7 +50,7 @@ void parsePose(Node n, Pose& p) {
   n.number("yaw", p.yaw);
 }
 
-void parseDr(Node n, DeadReckoningConfig& c) {
+void parseDr(const Node& n, DeadReckoningConfig& c) {
   n.allowOnly({"enabled", "drift_fraction", "direction_walk_rad_per_sqrt_m", "initial_sigma_m"});
   n.boolean("enabled", c.enabled);
   n.number("drift_fraction", c.drift_fraction);
@@ -58,7 +58,7 @@ void parseDr(Node n, DeadReckoningConfig& c) {
   n.number("initial_sigma_m", c.initial_sigma_m);
 }
 
-void parseUuv(Node n, UuvConfig& c) {
+void parseUuv(const Node& n, UuvConfig& c) {
   n.allowOnly({"cruise_speed_mps", "max_speed_mps", "min_speed_mps", "max_accel_mps2", "max_turn_rate_rad_s",
                "max_depth_rate_mps", "max_depth_m", "acceptance_radius_m", "dead_reckoning"});
   n.number("cruise_speed_mps", c.cruise_speed_mps);
@@ -72,7 +72,7 @@ void parseUuv(Node n, UuvConfig& c) {
   if (n.has("dead_reckoning")) parseDr(n.child("dead_reckoning"), c.dead_reckoning);
 }
 
-void parseUsv(Node n, UsvConfig& c) {
+void parseUsv(const Node& n, UsvConfig& c) {
   n.allowOnly({"cruise_speed_mps", "max_speed_mps", "min_speed_mps", "max_accel_mps2", "max_turn_rate_rad_s",
                "acceptance_radius_m"});
   n.number("cruise_speed_mps", c.cruise_speed_mps);
@@ -83,7 +83,7 @@ void parseUsv(Node n, UsvConfig& c) {
   n.number("acceptance_radius_m", c.acceptance_radius_m);
 }
 
-void parseUav(Node n, UavConfig& c) {
+void parseUav(const Node& n, UavConfig& c) {
   n.allowOnly({"cruise_speed_mps", "max_speed_mps", "max_accel_mps2", "max_climb_rate_mps", "max_yaw_rate_rad_s",
                "min_altitude_m", "max_altitude_m", "acceptance_radius_m"});
   n.number("cruise_speed_mps", c.cruise_speed_mps);
@@ -102,7 +102,7 @@ YAML::Node listAt(const Node& n, const std::string& k) {
   return l;
 }
 
-TargetLeg parseLeg(Node n) {
+TargetLeg parseLeg(const Node& n) {
   n.allowOnly(
       {"trigger", "value", "heading_rad", "heading_deg", "heading_change_rad", "heading_change_deg", "speed_mps"});
   TargetLeg leg;
@@ -141,7 +141,7 @@ TargetLeg parseLeg(Node n) {
   return leg;
 }
 
-Waypoint parseWaypoint(Node n, std::uint32_t index) {
+Waypoint parseWaypoint(const Node& n, std::uint32_t index) {
   n.allowOnly({"x", "y", "z", "acceptance_radius_m", "speed_mps"});
   Waypoint w;
   w.index = index;
@@ -153,7 +153,7 @@ Waypoint parseWaypoint(Node n, std::uint32_t index) {
   return w;
 }
 
-void parseTarget(Node n, TargetConfig& c) {
+void parseTarget(const Node& n, TargetConfig& c) {
   n.allowOnly({"mode", "speed_mps", "speed_kn", "max_turn_rate_rad_s", "acceptance_radius_m", "legs", "waypoints"});
   std::string mode;
   n.string("mode", mode);
