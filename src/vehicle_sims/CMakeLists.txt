@@ -61,12 +61,12 @@ set_target_properties(${PROJECT_NAME}_core PROPERTIES POSITION_INDEPENDENT_CODE 
 
 
 # ROS glue (parameter loading, message conversion, the node classes). Exported for its public
-# headers include/vehicle_sims/ros/ (RosParamSource, the world's types <-> messages), which
+# headers include/vehicle_sims/ros/ (the parameter tree as YAML for the config loaders, the world's types <-> messages), which
 # mrobot's ROS layer shares; src/ros/*.h stay private.
 add_library(${PROJECT_NAME}_ros
   src/ros/conversions.cpp
   src/ros/param_loader.cpp
-  src/ros/ros_param_source.cpp
+  src/ros/param_tree.cpp
   src/ros/uav_camera_sim.cpp
   src/ros/vehicle_sim_ros.cpp
 )
@@ -100,7 +100,7 @@ target_link_libraries(uav_camera_sim_node ${PROJECT_NAME}_ros ${PROJECT_NAME}_co
 
 add_executable(sim_clock_node nodes/sim_clock_node.cpp)
 target_compile_options(sim_clock_node PRIVATE ${VS_WARNINGS})
-target_link_libraries(sim_clock_node ${catkin_LIBRARIES})
+target_link_libraries(sim_clock_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 add_dependencies(sim_clock_node ${catkin_EXPORTED_TARGETS})
 
 add_executable(sim_benchmark bench/sim_benchmark.cpp)
