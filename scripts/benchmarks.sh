@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every benchmark of the workspace and the ROS missions' rate checks, and writes the raw figures to
-# docs/results/benchmarks.csv and the table docs/results/benchmarks.md (through
+# docs/results/benchmarks.csv (the ROS missions' CPU profiles: benchmarks_ros_cpu.csv) and the
+# table docs/results/benchmarks.md (through
 # scripts/make_benchmarks_md.py), with the machine, date and commit. Each Google Benchmark
 # figure is the median of REPS repetitions (default 5), with its min and max.
 #
@@ -73,7 +74,8 @@ devel/lib/vehicle_sims/sim_benchmark --repeats "$REPS" > "$raw/sim_benchmark.txt
 if [ "$ROS" = 1 ]; then
   # achieved sim rate of each ROS mission under lockstep (the requested rate is a ceiling), no
   # rviz, no recorder: the search on its small grid at 300x, the survey (barge) at 1000x and
-  # 1500 s of tracking trial 1 at 1000x. Each writes ros_rate_<mission>_<rate>.json.
+  # 1500 s of tracking trial 1 at 1000x. Each writes ros_rate_<mission>_<rate>.json and the
+  # CPU each node spent over the same window, ros_cpu_<mission>_<rate>.csv (-> benchmarks_ros_cpu.csv).
   export ROS_MASTER_URI="http://127.0.0.1:${MROBOT_MASTER_PORT:-11521}"
   rate_check() {  # mission rate [launch args...]
     local mission=$1 rate=$2; shift 2
@@ -82,7 +84,8 @@ if [ "$ROS" = 1 ]; then
     local core=$!
     roslaunch --wait "launch/$mission.launch" rate:="$rate" "$@" > "$raw/ros_$mission.log" 2>&1 &
     local launch=$!
-    python3 scripts/wait_mission.py --timeout 600 --json "$raw/ros_rate_${mission}_${rate}.json" > /dev/null 2>&1 || true
+    python3 scripts/wait_mission.py --timeout 600 --json "$raw/ros_rate_${mission}_${rate}.json" \
+      --cpu-csv "$raw/ros_cpu_${mission}_${rate}.csv" > /dev/null 2>&1 || true
     kill -INT "$launch" 2>/dev/null || true; sleep 3; kill -INT "$core" 2>/dev/null || true; wait 2>/dev/null || true
   }
   rate_check search 300 overlay:="$MROBOT_WS/test/config/search_small.yaml" \

@@ -6,6 +6,11 @@
 median/min/max measured in the same run) -> the Markdown table, and with --readme the
 README's table between its "benchmarks:begin" and "benchmarks:end" markers. With --from-csv
 the tables are regenerated from a committed CSV alone.
+
+The ROS rate checks' CPU profiles (ros_cpu_<mission>_<rate>.csv, from wait_mission.py --cpu-csv)
+go to --cpu-csv (mission, rate, node, cpu_s, wall_s, sim_s) and to a table of where each
+mission's wall time goes: each node's CPU seconds over the rate window, and the rate the
+machine's cores would allow if that CPU were the only limit (sim s / (CPU s / cores)).
 """
 import argparse
 import csv
@@ -81,6 +86,53 @@ def from_sim(path):
     return rows
 
 
+CPU_FIELDS = ["mission", "rate", "node", "cpu_s", "wall_s", "sim_s"]
+
+
+def write_cpu_profiles(raw, path):
+    """ros_cpu_<mission>_<rate>.csv of the raw directory -> one CSV (none there: no file)"""
+    rows = []
+    for p in sorted(glob.glob(os.path.join(raw, "ros_cpu_*.csv"))):
+        mission, rate = os.path.basename(p)[len("ros_cpu_"):-len(".csv")].rsplit("_", 1)
+        for r in csv.DictReader(open(p)):
+            rows.append(dict(r, mission=mission, rate=rate))
+    if os.path.exists(path):
+        os.remove(path)
+    if rows:
+        with open(path, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=CPU_FIELDS)
+            w.writeheader()
+            w.writerows(rows)
+
+
+def cpu_section(path, cores):
+    """Markdown: per ROS mission, each node's CPU over the rate window and the CPU-bound rate"""
+    if not os.path.exists(path):
+        return ""
+    missions = {}
+    for r in csv.DictReader(open(path)):
+        missions.setdefault((r["mission"], r["rate"]), []).append(r)
+    out = ["\n## Where a ROS mission's wall time goes\n\n"
+           "CPU seconds (user + system) of each node of the mission's ROS master, and of the master, "
+           "over the window of the achieved rate above (first to last mission status; `wait_mission.py "
+           "--cpu-csv`). *CPU-bound rate* = sim seconds / (total CPU seconds / %d cores): the rate the "
+           "machine allows if the nodes' CPU were the only limit and spread perfectly over the cores; "
+           "the achieved rate is below it by the lockstep round trips.\n" % cores]
+    for (mission, rate), rs in sorted(missions.items()):
+        wall, sim = float(rs[0]["wall_s"]), float(rs[0]["sim_s"])
+        total = sum(float(r["cpu_s"]) for r in rs)
+        out.append("\n### %s at %sx: %.1f sim s in %.2f wall s (%.1fx achieved); CPU %.2f s, %.0f %% of %d cores; "
+                   "CPU-bound rate %.0fx\n\n" % (mission, rate, sim, wall, sim / max(wall, 1e-9), total,
+                                                  100.0 * total / max(cores * wall, 1e-9), cores,
+                                                  sim / max(total / cores, 1e-9)))
+        out.append("| node | CPU s | share of the mission's CPU | CPU ms per sim s |\n|---|---|---|---|\n")
+        for r in rs:
+            c = float(r["cpu_s"])
+            out.append("| `%s` | %.2f | %.0f %% | %.2f |\n" % (r["node"], c, 100.0 * c / max(total, 1e-9),
+                                                          1e3 * c / max(sim, 1e-9)))
+    return "".join(out)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--raw", default="")
@@ -92,7 +144,9 @@ def main():
     ap.add_argument("--baseline-commit", default="")
     ap.add_argument("--readme", default="", help="README whose benchmarks block is regenerated")
     ap.add_argument("--from-csv", action="store_true", help="only regenerate the .md from --csv")
+    ap.add_argument("--cpu-csv", default="", help="the ROS missions' CPU profiles (default: beside --csv)")
     a = ap.parse_args()
+    cpu_csv = a.cpu_csv or os.path.join(os.path.dirname(a.csv), "benchmarks_ros_cpu.csv")
     if not a.from_csv:
         rows, ctx = [], {}
         for p in sorted(glob.glob(os.path.join(a.raw, "*.json"))):
@@ -135,6 +189,7 @@ def main():
             w = csv.DictWriter(f, fieldnames=FIELDS, restval="")
             w.writeheader()
             w.writerows(rows)
+        write_cpu_profiles(a.raw, cpu_csv)
     lines = open(a.csv).read().splitlines()
     meta = json.loads(lines[0][2:])
     rows = list(csv.DictReader(lines[1:]))
@@ -174,6 +229,7 @@ def main():
             f.write("- before: commit %s, built in `build_baseline/` and run in the same run, each benchmark "
                     "right before the current tree's\n" % baseline)
         f.write("\n" + table)
+        f.write(cpu_section(cpu_csv, os.cpu_count() or 1))
     if a.readme:
         text = open(a.readme).read()
         begin, end = "<!-- benchmarks:begin -->", "<!-- benchmarks:end -->"
