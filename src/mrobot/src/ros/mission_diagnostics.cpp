@@ -1,5 +1,7 @@
 #include "mrobot/ros/mission_diagnostics.h"
 
+#include "vehicle_sims/ros/param_tree.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -10,12 +12,13 @@ MissionDiagnostics::MissionDiagnostics(ros::NodeHandle nh, const ros::NodeHandle
                                        const std::vector<std::string>& vehicles, const std::string& link_topic,
                                        std::function<bool()> mission_ended)
     : updater_(nh, pnh), mission_ended_(std::move(mission_ended)) {
-  pnh.param("diagnostics/odom_stale_s", odom_stale_s_, odom_stale_s_);
-  pnh.param("diagnostics/link_timeout_s", link_timeout_s_, link_timeout_s_);
+  const vehicle_sims::ParamSource params = vehicle_sims::paramSource(pnh);
+  params.get("diagnostics.odom_stale_s", &odom_stale_s_);
+  params.get("diagnostics.link_timeout_s", &link_timeout_s_);
   if (!std::isfinite(odom_stale_s_) || odom_stale_s_ <= 0.0)
-    throw std::invalid_argument(pnh.resolveName("diagnostics/odom_stale_s") + " must be > 0");
+    vehicle_sims::configError(params.where("diagnostics.odom_stale_s"), "must be > 0");
   if (!std::isfinite(link_timeout_s_) || link_timeout_s_ <= 0.0)
-    throw std::invalid_argument(pnh.resolveName("diagnostics/link_timeout_s") + " must be > 0");
+    vehicle_sims::configError(params.where("diagnostics.link_timeout_s"), "must be > 0");
   updater_.setHardwareID("mrobot/" + mission);
   for (const std::string& v : vehicles) {
     auto f = std::make_unique<Feed>();

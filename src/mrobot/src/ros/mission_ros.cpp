@@ -1,10 +1,12 @@
 #include "mrobot/ros/mission_ros.h"
 
+#include "vehicle_sims/ros/param_tree.h"
+
 namespace mrobot {
 
 void MissionRos::initRunState(const ros::NodeHandle& pnh) {
   bool autostart = true;
-  pnh.param("autostart", autostart, autostart);
+  vehicle_sims::paramSource(pnh).get("autostart", &autostart);  // mistyped: mrobot_node exits 1
   run_state_ = autostart ? RunState::kRunning : RunState::kWaiting;
 }
 

@@ -10,6 +10,8 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
 
+#include "vehicle_sims/ros/param_tree.h"
+
 namespace mrobot {
 namespace {
 
@@ -35,6 +37,18 @@ std::int8_t percent(double v) { return static_cast<std::int8_t>(std::lround(std:
 SearchMissionRos::SearchMissionRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
   status_pub_ = pnh_.advertise<mrobot_msgs::MissionStatus>("status", 10, true);
   initRunState(pnh_);
+  // the node's own timing and lockstep wiring (a mistyped or out-of-range one: mrobot_node exits 1)
+  const vehicle_sims::ParamSource node = vehicle_sims::paramSource(pnh_);
+  double period_s = 0.5;
+  node.get("timer_period_s", &period_s);
+  if (!(std::isfinite(period_s) && period_s > 0.0))
+    vehicle_sims::configError(node.where("timer_period_s"), "must be finite and > 0");
+  node.get("progress_timeout_s", &progress_timeout_s_);
+  if (!(std::isfinite(progress_timeout_s_) && progress_timeout_s_ > 0.0))
+    vehicle_sims::configError(node.where("progress_timeout_s"), "must be finite and > 0");
+  node.get("lockstep", &lockstep_);
+  node.get("hold_client", &hold_client_);
+  if (lockstep_ && hold_client_.empty()) vehicle_sims::configError(node.where("hold_client"), "must not be empty");
   try {
     params_ = loadSearchParams(pnh_);
     publishSearchParams(pnh_, params_);
@@ -56,20 +70,8 @@ SearchMissionRos::SearchMissionRos(const ros::NodeHandle& nh, const ros::NodeHan
   // the vehicle's navigation solution; every estimate counts (a look is accepted only in a cell
   // the estimate has been in): a deep queue, so that none is dropped while a segment is planned
   odom_sub_ = nh_.subscribe(v + "/odom", 2000, &SearchMissionRos::onOdom, this);
-  double period_s = 0.5;
-  pnh_.param("timer_period_s", period_s, period_s);
-  pnh_.param("progress_timeout_s", progress_timeout_s_, progress_timeout_s_);
-  if (mission_ && !(std::isfinite(progress_timeout_s_) && progress_timeout_s_ > 0.0)) {
-    fault_ = pnh_.resolveName("progress_timeout_s") + " must be finite and > 0";
-    ROS_ERROR_STREAM_NAMED("search", "mrobot search: rejected configuration: " << fault_);
-    mission_.reset();
-  }
-  if (!(period_s > 0.0)) period_s = 0.5;
   period_ = ros::Duration(period_s);
-  pnh_.param("lockstep", lockstep_, lockstep_);
-  pnh_.param("hold_client", hold_client_, hold_client_);
   if (lockstep_) {
-    if (hold_client_.empty()) hold_client_ = "mrobot";
     hold_.advertise(nh_, hold_client_);
     // Polls on wall time: the clock waits for this node, so a sim-time timer could not wake it.
     lockstep_timer_ = nh_.createWallTimer(ros::WallDuration(0.001), &SearchMissionRos::onLockstep, this);

@@ -51,15 +51,22 @@ bool SurveyMissionRos::loadConfig() {
 bool SurveyMissionRos::readVehicleNames() {
   // Each role's vehicle name (its topic namespace and the `vehicle` of its waypoints):
   // ~vehicle_names/{uav,usv,uuv}, the role itself by default. Topics are relative.
+  const ParamSource params = vehicle_sims::paramSource(pnh_);
   for (const std::string role : {"uav", "usv", "uuv"}) {
-    std::string name = role;
-    pnh_.param("vehicle_names/" + role, name, name);
-    if (name.empty() || !ros::names::validate(name, fault_)) {
-      ROS_ERROR_STREAM_NAMED("survey",
-                             "mrobot survey: ~vehicle_names/" << role << " '" << name << "' is not a valid name");
+    std::string name = role, why;
+    try {
+      params.get("vehicle_names." + role, &name);
+    } catch (const std::exception& e) {
+      why = e.what();
+    }
+    if (why.empty() && (name.empty() || !ros::names::validate(name, why)))
+      why = "~vehicle_names/" + role + " '" + name + "' is not a valid name";
+    if (!why.empty()) {
+      ROS_ERROR_STREAM_NAMED("survey", "mrobot survey: " << why << "; the mission will not start");
       mission_.reset();
-      fault_ = "~vehicle_names/" + role + " '" + name + "' is not a valid name";
+      fault_ = why;
       publishStatus(ros::Time::now());
+      releaseClockOnFault();
       return false;
     }
     io_[role].name = name;
@@ -138,11 +145,11 @@ void SurveyMissionRos::connectVehicle(const std::string& v) {
 SurveyMissionRos::SurveyMissionRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
   status_pub_ = pnh_.advertise<mrobot_msgs::MissionStatus>("status", 10, true);
   initRunState(pnh_);
+  readNodeParams();
   status_timer_ = nh_.createTimer(ros::Duration(1.0), &SurveyMissionRos::onStatusTimer, this);
   if (!loadConfig() || !readVehicleNames()) return;
   const std::string uav = io_["uav"].name, usv = io_["usv"].name, uuv = io_["uuv"].name;
   image_transport::ImageTransport it(nh_);
-  pnh_.param("lockstep", lockstep_, lockstep_);
   if (lockstep_) hints_ = ros::TransportHints().tcpNoDelay();  // small messages, no Nagle delay per event
   subscribeCamera(it, uav);
 
@@ -164,14 +171,10 @@ SurveyMissionRos::SurveyMissionRos(const ros::NodeHandle& nh, const ros::NodeHan
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("survey/markers", 1);
   photo_pub_ = it.advertise("survey/photos", 10);
 
-  double period = 0.1;
-  pnh_.param("update_period_s", period, period);
-  if (!(period > 0.0)) period = 0.1;
-  period_ns_ = std::llround(period * 1e9);
   if (lockstep_)
     setupLockstep();
   else
-    timer_ = nh_.createTimer(ros::Duration(period), &SurveyMissionRos::onTimer, this);
+    timer_ = nh_.createTimer(ros::Duration().fromNSec(period_ns_), &SurveyMissionRos::onTimer, this);
   marker_timer_ = nh_.createTimer(ros::Duration(1.0), &SurveyMissionRos::onMarkerTimer, this);
   ROS_INFO_STREAM_NAMED(
       "survey", "mrobot survey: target reported at ("
@@ -388,16 +391,23 @@ void SurveyMissionRos::onMarkerTimer(const ros::TimerEvent&) {
   marker_pub_.publish(makeSurveyMarkers(*mission_, in, ros::Time::now()));
 }
 
+void SurveyMissionRos::readNodeParams() {
+  const ParamSource params = vehicle_sims::paramSource(pnh_);
+  params.get("lockstep", &lockstep_);
+  params.get("hold_client", &hold_client_);
+  params.get("camera_client", &camera_client_);
+  params.get("vehicle_step_s", &vehicle_step_s_);
+  if (!(std::isfinite(vehicle_step_s_) && vehicle_step_s_ > 0.0))
+    vehicle_sims::configError(params.where("vehicle_step_s"), "must be finite and > 0");
+  double period = 0.1;
+  params.get("update_period_s", &period);
+  if (!(std::isfinite(period) && period > 0.0))
+    vehicle_sims::configError(params.where("update_period_s"), "must be finite and > 0");
+  period_ns_ = std::llround(period * 1e9);
+  if (lockstep_ && hold_client_.empty()) vehicle_sims::configError(params.where("hold_client"), "must not be empty");
+}
+
 void SurveyMissionRos::setupLockstep() {
-  pnh_.param("hold_client", hold_client_, hold_client_);
-  pnh_.param("camera_client", camera_client_, camera_client_);
-  pnh_.param("vehicle_step_s", vehicle_step_s_, vehicle_step_s_);
-  if (!(vehicle_step_s_ > 0.0) || !std::isfinite(vehicle_step_s_)) {
-    ROS_ERROR_STREAM("mrobot survey: " << pnh_.resolveName("vehicle_step_s") << " must be > 0 (got " << vehicle_step_s_
-                                       << "); the mission will not start");
-    mission_.reset();
-    fault_ = pnh_.resolveName("vehicle_step_s") + " must be > 0";
-  }
   hold_.advertise(nh_, hold_client_);
   hold_sub_ = nh_.subscribe<mrobot_msgs::ClockHold>(
       "sim_clock/hold", 100,
@@ -421,11 +431,8 @@ void SurveyMissionRos::setupLockstep() {
 }
 
 void SurveyMissionRos::releaseClockOnFault() {
-  bool lockstep = false;
-  pnh_.param("lockstep", lockstep, lockstep);
-  if (!lockstep) return;
+  if (!lockstep_) return;
   // A rejected configuration never stalls the simulation: a latched release for the clock.
-  pnh_.param("hold_client", hold_client_, hold_client_);
   hold_.advertise(nh_, hold_client_);
   publishHold(ros::TIME_MAX);
 }

@@ -76,7 +76,8 @@ TrackingMissionRos::TrackingMissionRos(const ros::NodeHandle& nh, const ros::Nod
   }
   double period_s = 1.0;
   params.get("timer_period_s", &period_s);
-  if (!(period_s > 0.0)) period_s = 1.0;
+  if (!(std::isfinite(period_s) && period_s > 0.0))
+    vehicle_sims::configError(params.where("timer_period_s"), "must be finite and > 0");
   if (lockstep_) {
     // Polls on wall time: the clock waits for this node, so a sim-time timer would never fire.
     wall_timer_ = nh_.createWallTimer(ros::WallDuration(0.001), [this](const ros::WallTimerEvent&) { tick(); });

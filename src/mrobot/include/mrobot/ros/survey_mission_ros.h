@@ -76,6 +76,9 @@ class SurveyMissionRos : public MissionRos {
     std::uint32_t reached_received = 0;  ///< waypoint_reached events of this simulator instance
   };
 
+  /** ~lockstep, ~hold_client, ~camera_client, ~vehicle_step_s, ~update_period_s; throws
+   *  std::invalid_argument naming a mistyped or out-of-range one (mrobot_node exits 1). */
+  void readNodeParams();
   bool loadConfig();        ///< the mission and extractor configs; false (fault published) when invalid
   bool readVehicleNames();  ///< ~vehicle_names/{uav,usv,uuv}; false (fault published) when invalid
   void subscribeCamera(image_transport::ImageTransport& it, const std::string& uav);
