@@ -28,6 +28,20 @@ PenaltyInputs neutral() {
   in.boundary_excess = -1.0;
   return in;
 }
+/** Open water: no boundary penalty. */
+Environment unboundedSea() {
+  Environment sea;
+  sea.bounded = false;
+  return sea;
+}
+/** The one teammate of most cases: a dead-reckoning UUV named "uuv" at `position`. */
+CnaTeammate deadReckoningUuv(const Vec3& position) {
+  CnaTeammate m;
+  m.name = "uuv";
+  m.position = position;
+  m.dead_reckoning = true;
+  return m;
+}
 }  // namespace
 
 TEST(CnaOptions, BoundedByTurnRate) {
@@ -210,12 +224,8 @@ TEST(CnaPlanner, TurnsToObserveTheTangentialError) {
   c.comms_range_m = 1e6;
   c.max_dist_m = 1e6;
   CnaPlanner planner(c);
-  Environment sea;
-  sea.bounded = false;
-  std::vector<CnaTeammate> mates(1);
-  mates[0].name = "uuv";
-  mates[0].position = Vec3(10.0, 0.0, -1.0);
-  mates[0].dead_reckoning = true;
+  const Environment sea = unboundedSea();
+  std::vector<CnaTeammate> mates = {deadReckoningUuv(Vec3(10.0, 0.0, -1.0))};
   TargetRegion far;
   far.centre = Vec2(100.0, 100.0);
   Pose2 usv;  // heading straight at the UUV: delta = 0 keeps the bearing
@@ -325,12 +335,8 @@ TEST(CnaConfigDefaults, SoftPenaltiesLetTheErrorTermDecide) {
   c.max_dist_m = 1e6;
   c.comms_range_m = 1e6;
   CnaPlanner planner(c);
-  Environment sea;
-  sea.bounded = false;
-  std::vector<CnaTeammate> mates(1);
-  mates[0].name = "uuv";
-  mates[0].position = Vec3(6.0, 2.0, -1.0);
-  mates[0].dead_reckoning = true;
+  const Environment sea = unboundedSea();
+  std::vector<CnaTeammate> mates = {deadReckoningUuv(Vec3(6.0, 2.0, -1.0))};
   Pose2 usv;
   usv.yaw_rad = 0.3;
   const auto opts = planner.evaluate(usv, mates, TargetRegion{}, sea);

@@ -11,6 +11,7 @@
 #include "tracking_planner/planners.h"
 #include "tracking_planner/tracking_mission.h"
 #include "tracking_planner/trial_config.h"
+#include "trial_fixture.h"
 #include "tracking_planner/trial_world.h"
 #include "vehicle_sims/angles.h"
 
@@ -19,24 +20,8 @@ using Eigen::Vector2d;
 
 namespace {
 
-class Fixture : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    set_ = new TrialSet(loadTrials(defaultConfigDir() + "/trials.yaml"));
-    det_ = makeInformationOptimalDetectionModel(4, 0.5);
-  }
-  static void TearDownTestSuite() { delete set_; }
-  static TrialSet* set_;
-  static std::shared_ptr<const DetectionModel> det_;
-};
-TrialSet* Fixture::set_ = nullptr;
-std::shared_ptr<const DetectionModel> Fixture::det_;
-
-std::string writeTemp(const std::string& name, const std::string& text) {
-  const std::string p = ::testing::TempDir() + name;
-  std::ofstream(p) << text;
-  return p;
-}
+using Fixture = test::TrialFixture;
+using test::writeTemp;
 
 }  // namespace
 

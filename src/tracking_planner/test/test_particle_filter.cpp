@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <random>
+#include <string>
 
 #include "tracking_planner/particle_filter.h"
 #include "tracking_planner/trilateration.h"
@@ -203,11 +204,17 @@ TEST(ParticleFilter, ConstantVelocityUpdatesAllocateNothing) {
   expectUpdatesAllocateNothing(cfg);
 }
 
-TEST(ParticleFilter, ResultDoesNotDependOnHowOftenItPredicts) {
-  // The motion between updates is drawn once per interval: predicting every 0.5 s or only
-  // at the update gives the same random stream and the same cloud, bit for bit.
+/** The same 30 fixes of a straight track, predicting every `step` seconds in between. */
+class PredictCadence : public ::testing::TestWithParam<MotionModel> {};
+
+TEST_P(PredictCadence, ResultDoesNotDependOnHowOftenItPredicts) {
+  // The motion between updates is drawn once per interval (running average) or by the exact
+  // discretisation (constant velocity): predicting every 0.5 s or only at the update gives the
+  // same random stream and the same cloud, bit for bit.
   auto run = [](double step) {
-    ParticleFilter pf(ParticleFilterConfig(), 11);
+    ParticleFilterConfig cfg;
+    cfg.motion_model = GetParam();
+    ParticleFilter pf(cfg, 11);
     pf.initialize(Vector2d(0, 0), 5.0, 0.0);
     double t = 0.0;
     for (int k = 1; k <= 30; ++k) {
@@ -229,6 +236,13 @@ TEST(ParticleFilter, ResultDoesNotDependOnHowOftenItPredicts) {
   EXPECT_EQ(a.position_covariance, b.position_covariance);
   EXPECT_NEAR(a.speed_mps, 1.58, 0.2);  // (15, 5) m per 10 s
 }
+
+INSTANTIATE_TEST_SUITE_P(MotionModels, PredictCadence,
+                         ::testing::Values(MotionModel::kRunningAverage, MotionModel::kConstantVelocity),
+                         [](const ::testing::TestParamInfo<MotionModel>& info) {
+                           return std::string(info.param == MotionModel::kRunningAverage ? "RunningAverage"
+                                                                                         : "ConstantVelocity");
+                         });
 
 TEST(ParticleFilter, PendingMotionSpreadsTheCovariance) {
   // Between updates the covariance grows by sigma_v^2 dt^2 + q^2 dt per axis (Eqs. 5.1-5.2

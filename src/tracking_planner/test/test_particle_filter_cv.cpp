@@ -167,32 +167,6 @@ TEST(ParticleFilterConstantVelocity, SameSeedSameParticlesOtherSeedOthers) {
   EXPECT_FALSE((a.particlesVx() == c.particlesVx()).all());
 }
 
-TEST(ParticleFilterConstantVelocity, ResultDoesNotDependOnHowOftenItPredicts) {
-  // The exact discretisation makes the deferred step independent of the predict calls.
-  auto run = [](double step) {
-    ParticleFilter pf(config(MotionModel::kConstantVelocity), 11);
-    pf.initialize(Vector2d(0, 0), 5.0, 0.0);
-    double t = 0.0;
-    for (int k = 1; k <= 30; ++k) {
-      while (t + step < 10.0 * k - 1e-9) {
-        t += step;
-        pf.predictTo(t);
-        (void)pf.state();
-      }
-      t = 10.0 * k;
-      pf.predictTo(t);
-      pf.updatePosition(Vector2d(15.0 * k, 5.0 * k), 4.0 * Eigen::Matrix2d::Identity());
-    }
-    pf.predictTo(t + 7.0);
-    return pf.state();
-  };
-  const TrackerState a = run(0.5), b = run(10.0);
-  EXPECT_EQ(a.position, b.position);
-  EXPECT_EQ(a.velocity, b.velocity);
-  EXPECT_EQ(a.position_covariance, b.position_covariance);
-  EXPECT_NEAR(a.speed_mps, 1.58, 0.2);  // (15, 5) m per 10 s
-}
-
 TEST(ParticleFilterConstantVelocity, MotionStepHasTheWhiteNoiseAccelerationCovariance) {
   // From a point cloud at rest: over dt the position variance is q dt^3/3 + d^2 dt, the
   // velocity variance q dt, their covariance q dt^2/2 (per axis).
