@@ -19,14 +19,10 @@
 namespace tracking_planner {
 namespace {
 
-// The shared typed key reader (vehicle_sims/param_source.h), under this file's short names.
-[[noreturn]] void fail(const std::string& where, const std::string& what) { vehicle_sims::configError(where, what); }
+// The shared typed key reader (vehicle_sims/param_source.h).
 using vehicle_sims::checkKeys;
-
-template <typename T>
-void get(const YAML::Node& n, const char* key, T& out, const std::string& where) {
-  vehicle_sims::readKey(n, key, out, where);
-}
+using vehicle_sims::configError;
+using vehicle_sims::readKey;
 
 /** A finite number, or `none` for "not set" (NaN: the uncalibrated formula is used). */
 void getOptional(const YAML::Node& n, const char* key, double& out, const std::string& where) {
@@ -35,11 +31,11 @@ void getOptional(const YAML::Node& n, const char* key, double& out, const std::s
     out = std::numeric_limits<double>::quiet_NaN();
     return;
   }
-  get(n, key, out, where);
+  readKey(n, key, out, where);
 }
 
 Eigen::Vector2d vec2(const YAML::Node& n, const std::string& where) {
-  if (!n.IsSequence() || n.size() != 2) fail(where, "expected [x, y], got " + vehicle_sims::describeYaml(n));
+  if (!n.IsSequence() || n.size() != 2) configError(where, "expected [x, y], got " + vehicle_sims::describeYaml(n));
   return Eigen::Vector2d(vehicle_sims::valueAs<double>(n[0], where + "[0]"),
                          vehicle_sims::valueAs<double>(n[1], where + "[1]"));
 }
@@ -49,7 +45,7 @@ void getVec2(const YAML::Node& n, const char* key, Eigen::Vector2d& out, const s
 }
 
 std::vector<Eigen::Vector2d> points(const YAML::Node& n, const std::string& where) {
-  if (!n || !n.IsSequence()) fail(where, "expected a list of [x, y]");
+  if (!n || !n.IsSequence()) configError(where, "expected a list of [x, y]");
   std::vector<Eigen::Vector2d> out;
   for (std::size_t i = 0; i < n.size(); ++i) out.push_back(vec2(n[i], where + "[" + std::to_string(i) + "]"));
   return out;
@@ -60,32 +56,32 @@ void applyMission(const YAML::Node& n, TrackingMissionConfig& c, const std::stri
             {"ping_period_s", "first_ping_s", "max_duration_s", "sample_period_s", "planning_period_s",
              "waypoint_acceptance_m", "lead_index", "detection_dof", "detection_prior", "policy", "lost_sensor",
              "lost_at_s"});
-  get(n, "ping_period_s", c.ping_period_s, w);
-  get(n, "first_ping_s", c.first_ping_s, w);
-  get(n, "max_duration_s", c.max_duration_s, w);
-  get(n, "sample_period_s", c.sample_period_s, w);
-  get(n, "planning_period_s", c.planning_period_s, w);
-  get(n, "waypoint_acceptance_m", c.waypoint_acceptance_m, w);
-  get(n, "lead_index", c.lead_index, w);
-  get(n, "detection_dof", c.detection_dof, w);
-  get(n, "detection_prior", c.detection_prior, w);
-  get(n, "policy", c.planner, w);  // the planner's name; the key keeps its name
-  get(n, "lost_sensor", c.lost_sensor, w);
-  get(n, "lost_at_s", c.lost_at_s, w);
+  readKey(n, "ping_period_s", c.ping_period_s, w);
+  readKey(n, "first_ping_s", c.first_ping_s, w);
+  readKey(n, "max_duration_s", c.max_duration_s, w);
+  readKey(n, "sample_period_s", c.sample_period_s, w);
+  readKey(n, "planning_period_s", c.planning_period_s, w);
+  readKey(n, "waypoint_acceptance_m", c.waypoint_acceptance_m, w);
+  readKey(n, "lead_index", c.lead_index, w);
+  readKey(n, "detection_dof", c.detection_dof, w);
+  readKey(n, "detection_prior", c.detection_prior, w);
+  readKey(n, "policy", c.planner, w);  // the planner's name; the key keeps its name
+  readKey(n, "lost_sensor", c.lost_sensor, w);
+  readKey(n, "lost_at_s", c.lost_at_s, w);
 }
 
 void applyAcoustics(const YAML::Node& n, AcousticConfig& a, const std::string& w) {
   checkKeys(n, w,
             {"frequency_khz", "power_w", "temperature_c", "salinity_ppt", "ph", "depth_m", "noise_level_db",
              "spreading", "transition_range_m", "absorption_override_db_per_km", "target"});
-  get(n, "frequency_khz", a.frequency_khz, w);
-  get(n, "power_w", a.power_w, w);
-  get(n, "temperature_c", a.temperature_c, w);
-  get(n, "salinity_ppt", a.salinity_ppt, w);
-  get(n, "ph", a.ph, w);
-  get(n, "depth_m", a.depth_m, w);
-  get(n, "noise_level_db", a.noise_level_db, w);
-  get(n, "transition_range_m", a.transition_range_m, w);
+  readKey(n, "frequency_khz", a.frequency_khz, w);
+  readKey(n, "power_w", a.power_w, w);
+  readKey(n, "temperature_c", a.temperature_c, w);
+  readKey(n, "salinity_ppt", a.salinity_ppt, w);
+  readKey(n, "ph", a.ph, w);
+  readKey(n, "depth_m", a.depth_m, w);
+  readKey(n, "noise_level_db", a.noise_level_db, w);
+  readKey(n, "transition_range_m", a.transition_range_m, w);
   getOptional(n, "absorption_override_db_per_km", a.absorption_override_db_per_km, w);
   if (n && n["spreading"])
     a.spreading = spreadingFromString(vehicle_sims::valueAs<std::string>(n["spreading"], w + ".spreading"));
@@ -93,9 +89,9 @@ void applyAcoustics(const YAML::Node& n, AcousticConfig& a, const std::string& w
     const YAML::Node t = n["target"];
     const std::string wt = w + ".target";
     checkKeys(t, wt, {"length_m", "beam_m", "draught_m", "aspect_model", "broadside_ts_db"});
-    get(t, "length_m", a.target.length_m, wt);
-    get(t, "beam_m", a.target.beam_m, wt);
-    get(t, "draught_m", a.target.draught_m, wt);
+    readKey(t, "length_m", a.target.length_m, wt);
+    readKey(t, "beam_m", a.target.beam_m, wt);
+    readKey(t, "draught_m", a.target.draught_m, wt);
     getOptional(t, "broadside_ts_db", a.target.broadside_ts_db, wt);
     if (t["aspect_model"])
       a.target.aspect_model =
@@ -105,11 +101,11 @@ void applyAcoustics(const YAML::Node& n, AcousticConfig& a, const std::string& w
 
 void applyChannel(const YAML::Node& n, ChannelConfig& c, const std::string& w) {
   checkKeys(n, w, {"sound_speed_mps", "range_sigma_m", "max_range_m", "comm_snr_threshold_db", "modem_latency_s"});
-  get(n, "sound_speed_mps", c.sound_speed_mps, w);
-  get(n, "range_sigma_m", c.range_sigma_m, w);
-  get(n, "max_range_m", c.max_range_m, w);
-  get(n, "comm_snr_threshold_db", c.comm_snr_threshold_db, w);
-  get(n, "modem_latency_s", c.modem_latency_s, w);
+  readKey(n, "sound_speed_mps", c.sound_speed_mps, w);
+  readKey(n, "range_sigma_m", c.range_sigma_m, w);
+  readKey(n, "max_range_m", c.max_range_m, w);
+  readKey(n, "comm_snr_threshold_db", c.comm_snr_threshold_db, w);
+  readKey(n, "modem_latency_s", c.modem_latency_s, w);
 }
 
 void applyTracker(const YAML::Node& n, TrackerConfig& c, const std::string& w) {
@@ -118,25 +114,25 @@ void applyTracker(const YAML::Node& n, TrackerConfig& c, const std::string& w) {
              "reinit_gate_sigma", "prior_position", "prior_sigma_m", "reinit_on_first_fix", "use_sensor_model",
              "range_pair_fixes", "pair_confirmations", "trilateration", "filter"});
   if (n && n["mode"]) c.mode = measurementModeFromString(vehicle_sims::valueAs<std::string>(n["mode"], w + ".mode"));
-  get(n, "expected_reports", c.expected_reports, w);
-  get(n, "cycle_timeout_s", c.cycle_timeout_s, w);
-  get(n, "compensate_delay", c.compensate_delay, w);
-  get(n, "max_residual_sigma", c.max_residual_sigma, w);
-  get(n, "reinit_gate_sigma", c.reinit_gate_sigma, w);
+  readKey(n, "expected_reports", c.expected_reports, w);
+  readKey(n, "cycle_timeout_s", c.cycle_timeout_s, w);
+  readKey(n, "compensate_delay", c.compensate_delay, w);
+  readKey(n, "max_residual_sigma", c.max_residual_sigma, w);
+  readKey(n, "reinit_gate_sigma", c.reinit_gate_sigma, w);
   getVec2(n, "prior_position", c.prior_position, w);
-  get(n, "prior_sigma_m", c.prior_sigma_m, w);
-  get(n, "reinit_on_first_fix", c.reinit_on_first_fix, w);
-  get(n, "use_sensor_model", c.use_sensor_model, w);
-  get(n, "range_pair_fixes", c.range_pair_fixes, w);
-  get(n, "pair_confirmations", c.pair_confirmations, w);
+  readKey(n, "prior_sigma_m", c.prior_sigma_m, w);
+  readKey(n, "reinit_on_first_fix", c.reinit_on_first_fix, w);
+  readKey(n, "use_sensor_model", c.use_sensor_model, w);
+  readKey(n, "range_pair_fixes", c.range_pair_fixes, w);
+  readKey(n, "pair_confirmations", c.pair_confirmations, w);
   if (n && n["trilateration"]) {
     const YAML::Node t = n["trilateration"];
     const std::string wt = w + ".trilateration";
     checkKeys(t, wt, {"max_gdop", "min_condition", "max_iterations", "tolerance_m"});
-    get(t, "max_gdop", c.trilateration.max_gdop, wt);
-    get(t, "min_condition", c.trilateration.min_condition, wt);
-    get(t, "max_iterations", c.trilateration.max_iterations, wt);
-    get(t, "tolerance_m", c.trilateration.tolerance_m, wt);
+    readKey(t, "max_gdop", c.trilateration.max_gdop, wt);
+    readKey(t, "min_condition", c.trilateration.min_condition, wt);
+    readKey(t, "max_iterations", c.trilateration.max_iterations, wt);
+    readKey(t, "tolerance_m", c.trilateration.tolerance_m, wt);
   }
   if (n && n["filter"]) {
     const YAML::Node f = n["filter"];
@@ -147,34 +143,34 @@ void applyTracker(const YAML::Node& n, TrackerConfig& c, const std::string& w) {
                "unknown_velocity_sigma_mps", "velocity_window_s", "min_velocity_baseline_s", "max_speed_mps",
                "resample_ess_fraction", "outlier_probability", "outlier_extent_m", "motion_model", "cv_accel_psd_m2_s3",
                "cv_initial_velocity_sigma_mps"});
-    get(f, "num_particles", p.num_particles, wf);
-    get(f, "init_sigma_m", p.init_sigma_m, wf);
-    get(f, "position_diffusion_m_per_sqrt_s", p.position_diffusion_m_per_sqrt_s, wf);
-    get(f, "velocity_sigma_mps", p.velocity_sigma_mps, wf);
-    get(f, "unknown_velocity_sigma_mps", p.unknown_velocity_sigma_mps, wf);
-    get(f, "velocity_window_s", p.velocity_window_s, wf);
-    get(f, "min_velocity_baseline_s", p.min_velocity_baseline_s, wf);
-    get(f, "max_speed_mps", p.max_speed_mps, wf);
-    get(f, "resample_ess_fraction", p.resample_ess_fraction, wf);
-    get(f, "outlier_probability", p.outlier_probability, wf);
-    get(f, "outlier_extent_m", p.outlier_extent_m, wf);
+    readKey(f, "num_particles", p.num_particles, wf);
+    readKey(f, "init_sigma_m", p.init_sigma_m, wf);
+    readKey(f, "position_diffusion_m_per_sqrt_s", p.position_diffusion_m_per_sqrt_s, wf);
+    readKey(f, "velocity_sigma_mps", p.velocity_sigma_mps, wf);
+    readKey(f, "unknown_velocity_sigma_mps", p.unknown_velocity_sigma_mps, wf);
+    readKey(f, "velocity_window_s", p.velocity_window_s, wf);
+    readKey(f, "min_velocity_baseline_s", p.min_velocity_baseline_s, wf);
+    readKey(f, "max_speed_mps", p.max_speed_mps, wf);
+    readKey(f, "resample_ess_fraction", p.resample_ess_fraction, wf);
+    readKey(f, "outlier_probability", p.outlier_probability, wf);
+    readKey(f, "outlier_extent_m", p.outlier_extent_m, wf);
     std::string model = toString(p.motion_model);
-    get(f, "motion_model", model, wf);
+    readKey(f, "motion_model", model, wf);
     try {
       p.motion_model = motionModelFromString(model);
     } catch (const std::invalid_argument&) {
-      fail(wf + ".motion_model", "must be running_average or constant_velocity, got '" + model + "'");
+      configError(wf + ".motion_model", "must be running_average or constant_velocity, got '" + model + "'");
     }
-    get(f, "cv_accel_psd_m2_s3", p.cv_accel_psd_m2_s3, wf);
-    get(f, "cv_initial_velocity_sigma_mps", p.cv_initial_velocity_sigma_mps, wf);
+    readKey(f, "cv_accel_psd_m2_s3", p.cv_accel_psd_m2_s3, wf);
+    readKey(f, "cv_initial_velocity_sigma_mps", p.cv_initial_velocity_sigma_mps, wf);
   }
 }
 
 void applyPcrlb(const YAML::Node& n, PcrlbConfig& c, const std::string& w) {
   checkKeys(n, w, {"accel_psd_m2_s3", "prior_position_sigma_m", "prior_velocity_sigma_mps"});
-  get(n, "accel_psd_m2_s3", c.accel_psd_m2_s3, w);
-  get(n, "prior_position_sigma_m", c.prior_position_sigma_m, w);
-  get(n, "prior_velocity_sigma_mps", c.prior_velocity_sigma_mps, w);
+  readKey(n, "accel_psd_m2_s3", c.accel_psd_m2_s3, w);
+  readKey(n, "prior_position_sigma_m", c.prior_position_sigma_m, w);
+  readKey(n, "prior_velocity_sigma_mps", c.prior_velocity_sigma_mps, w);
 }
 
 /** Apply a `defaults`/`overrides` map (sections mission, acoustics, ...). */
@@ -187,7 +183,7 @@ void applySections(const YAML::Node& n, TrackingMissionConfig& c, const std::str
   applyTracker(n["tracker"], c.tracker, w + ".tracker");
   applyPcrlb(n["pcrlb"], c.pcrlb, w + ".pcrlb");
   if (n["planner"]) {
-    if (!n["planner"].IsMap()) fail(w + ".planner", "expected a map");
+    if (!n["planner"].IsMap()) configError(w + ".planner", "expected a map");
     applyPlannerSection(n["planner"], c.planner_config, w + ".planner");
   }
 }
@@ -399,34 +395,35 @@ void TrackingMissionConfig::validate() const {
   pcrlb.validate();
   trajectory.validate();
   planner_config.validate();  // the section alone; plannerConfigForMission checks it with the mission's values
-  if (!(target_speed_mps > 0.0)) fail(w, "target_speed must be > 0");
-  if (!(uuv_speed_mps >= 0.0)) fail(w, "uuv_speed must be >= 0");
-  if (sensor_positions.empty()) fail(w, "no sensor (beacon/UUV) positions");
+  if (!(target_speed_mps > 0.0)) configError(w, "target_speed must be > 0");
+  if (!(uuv_speed_mps >= 0.0)) configError(w, "uuv_speed must be >= 0");
+  if (sensor_positions.empty()) configError(w, "no sensor (beacon/UUV) positions");
   for (const auto& p : sensor_positions) {
-    if (!p.allFinite()) fail(w, "sensor position not finite");
+    if (!p.allFinite()) configError(w, "sensor position not finite");
   }
   if (lead_index < 0 || lead_index >= static_cast<int>(sensor_positions.size()))
-    fail(w, "lead_index " + std::to_string(lead_index) + " out of range");
+    configError(w, "lead_index " + std::to_string(lead_index) + " out of range");
   if (lost_sensor != -1) {
     if (lost_sensor < 0 || lost_sensor >= static_cast<int>(sensor_positions.size()))
-      fail(w, "lost_sensor " + std::to_string(lost_sensor) + " out of range (-1 or 0.." +
-                  std::to_string(sensor_positions.size() - 1) + ")");
+      configError(w, "lost_sensor " + std::to_string(lost_sensor) + " out of range (-1 or 0.." +
+                         std::to_string(sensor_positions.size() - 1) + ")");
     if (lost_sensor == lead_index)
-      fail(w, "lost_sensor " + std::to_string(lost_sensor) + " is the lead (lead_index): the lead cannot be lost");
-    if (!(lost_at_s >= 0.0) || std::isnan(lost_at_s)) fail(w, "lost_at_s must be >= 0");
+      configError(w,
+                  "lost_sensor " + std::to_string(lost_sensor) + " is the lead (lead_index): the lead cannot be lost");
+    if (!(lost_at_s >= 0.0) || std::isnan(lost_at_s)) configError(w, "lost_at_s must be >= 0");
     if (tracker.mode == MeasurementMode::kTrilateration && sensor_positions.size() < 4)
-      fail(w,
-           "lost_sensor with tracker.mode trilateration leaves fewer than 3 ranges per cycle "
-           "(no fix possible): use tracker: {mode: ranges}");
+      configError(w,
+                  "lost_sensor with tracker.mode trilateration leaves fewer than 3 ranges per cycle "
+                  "(no fix possible): use tracker: {mode: ranges}");
   }
-  if (!(ping_period_s > 0.0)) fail(w, "ping_period_s must be > 0");
-  if (!(first_ping_s >= 0.0)) fail(w, "first_ping_s must be >= 0");
-  if (!(max_duration_s > 0.0)) fail(w, "max_duration_s must be > 0");
-  if (!(sample_period_s > 0.0)) fail(w, "sample_period_s must be > 0");
-  if (!(planning_period_s > 0.0)) fail(w, "planning_period_s must be > 0");
-  if (!(waypoint_acceptance_m > 0.0)) fail(w, "waypoint_acceptance_m must be > 0");
-  if (detection_dof < 1) fail(w, "detection_dof must be >= 1");
-  if (!(detection_prior > 0.0 && detection_prior < 1.0)) fail(w, "detection_prior must be in (0, 1)");
+  if (!(ping_period_s > 0.0)) configError(w, "ping_period_s must be > 0");
+  if (!(first_ping_s >= 0.0)) configError(w, "first_ping_s must be >= 0");
+  if (!(max_duration_s > 0.0)) configError(w, "max_duration_s must be > 0");
+  if (!(sample_period_s > 0.0)) configError(w, "sample_period_s must be > 0");
+  if (!(planning_period_s > 0.0)) configError(w, "planning_period_s must be > 0");
+  if (!(waypoint_acceptance_m > 0.0)) configError(w, "waypoint_acceptance_m must be > 0");
+  if (detection_dof < 1) configError(w, "detection_dof must be >= 1");
+  if (!(detection_prior > 0.0 && detection_prior < 1.0)) configError(w, "detection_prior must be in (0, 1)");
   boundary.validate(w + " boundary");
 }
 
@@ -454,14 +451,15 @@ TrialSet loadTrialsChain(const std::string& trials_file, std::vector<std::string
 double WorldDatum::yawInMapRad() const { return (90.0 - x_bearing_deg) * vehicle_sims::kPi / 180.0; }
 
 void WorldDatum::validate(const std::string& where) const {
-  if (!(latitude_deg >= -90.0 && latitude_deg <= 90.0)) fail(where + ".latitude_deg", "must be in [-90, 90]");
-  if (!(longitude_deg >= -180.0 && longitude_deg <= 180.0)) fail(where + ".longitude_deg", "must be in [-180, 180]");
-  if (!std::isfinite(altitude_m)) fail(where + ".altitude_m", "must be finite");
-  if (!(x_bearing_deg >= 0.0 && x_bearing_deg < 360.0)) fail(where + ".x_bearing_deg", "must be in [0, 360)");
+  if (!(latitude_deg >= -90.0 && latitude_deg <= 90.0)) configError(where + ".latitude_deg", "must be in [-90, 90]");
+  if (!(longitude_deg >= -180.0 && longitude_deg <= 180.0))
+    configError(where + ".longitude_deg", "must be in [-180, 180]");
+  if (!std::isfinite(altitude_m)) configError(where + ".altitude_m", "must be finite");
+  if (!(x_bearing_deg >= 0.0 && x_bearing_deg < 360.0)) configError(where + ".x_bearing_deg", "must be in [0, 360)");
   if (frame.empty() || frame.find_first_of(" \t/") != std::string::npos)
-    fail(where + ".frame", "must be a tf frame name without spaces or '/' (got '" + frame + "')");
+    configError(where + ".frame", "must be a tf frame name without spaces or '/' (got '" + frame + "')");
   if (frame == "map" && std::abs(x_bearing_deg - 90.0) > 1e-9)
-    fail(where + ".frame", "`map` is ENU: a world rotated from east needs its own frame name");
+    configError(where + ".frame", "`map` is ENU: a world rotated from east needs its own frame name");
 }
 
 TrialSet loadTrials(const std::string& trials_file) {
@@ -486,11 +484,11 @@ void enterChain(const std::string& trials_file, std::vector<std::string>& chain)
     if (c == key) {
       std::string cycle;
       for (const auto& x : chain) cycle += x + " -> ";
-      fail(trials_file, "`base` include cycle: " + cycle + key);
+      configError(trials_file, "`base` include cycle: " + cycle + key);
     }
   }
   if (chain.size() >= kMaxBaseDepth)
-    fail(trials_file, "`base` chain deeper than " + std::to_string(kMaxBaseDepth) + " files");
+    configError(trials_file, "`base` chain deeper than " + std::to_string(kMaxBaseDepth) + " files");
   chain.push_back(key);
 }
 
@@ -500,9 +498,9 @@ TrialSet loadBasedTrials(const YAML::Node& root, const std::string& trials_file,
   std::string base = vehicle_sims::valueAs<std::string>(root["base"], trials_file + ": base");
   if (base.empty() || base[0] != '/') base = dirOf(trials_file) + "/" + base;
   TrialSet b = loadTrialsChain(base, chain);
-  if (root["trials"] || root["world"]) fail(trials_file, "`base` cannot be combined with `world`/`trials`");
+  if (root["trials"] || root["world"]) configError(trials_file, "`base` cannot be combined with `world`/`trials`");
   const YAML::Node env_over = root["environment_overrides"];
-  if (env_over && !env_over.IsMap()) fail(trials_file + ": environment_overrides", "expected a map");
+  if (env_over && !env_over.IsMap()) configError(trials_file + ": environment_overrides", "expected a map");
   if (root["overrides"] || env_over) {
     for (auto& t : b.trials) {
       if (env_over && env_over[t.environment_name]) {
@@ -513,7 +511,7 @@ TrialSet loadBasedTrials(const YAML::Node& root, const std::string& trials_file,
       try {
         t.base.validate();
       } catch (const std::invalid_argument& e) {
-        fail(trials_file + ": overrides (trial " + std::to_string(t.id) + ")", e.what());
+        configError(trials_file + ": overrides (trial " + std::to_string(t.id) + ")", e.what());
       }
     }
   }
@@ -525,15 +523,15 @@ TrialSet loadBasedTrials(const YAML::Node& root, const std::string& trials_file,
 WorldDatum readDatum(const YAML::Node& w, const std::string& world) {
   const YAML::Node d = w["datum"];
   const std::string wd = world + ": datum";
-  if (!d) fail(world, "missing `datum` (latitude_deg, longitude_deg of the map origin, frame, x_bearing_deg)");
+  if (!d) configError(world, "missing `datum` (latitude_deg, longitude_deg of the map origin, frame, x_bearing_deg)");
   checkKeys(d, wd, {"latitude_deg", "longitude_deg", "altitude_m", "frame", "x_bearing_deg"});
-  if (!d["latitude_deg"] || !d["longitude_deg"]) fail(wd, "latitude_deg and longitude_deg are required");
+  if (!d["latitude_deg"] || !d["longitude_deg"]) configError(wd, "latitude_deg and longitude_deg are required");
   WorldDatum datum;
-  get(d, "latitude_deg", datum.latitude_deg, wd);
-  get(d, "longitude_deg", datum.longitude_deg, wd);
-  get(d, "altitude_m", datum.altitude_m, wd);
-  get(d, "frame", datum.frame, wd);
-  get(d, "x_bearing_deg", datum.x_bearing_deg, wd);
+  readKey(d, "latitude_deg", datum.latitude_deg, wd);
+  readKey(d, "longitude_deg", datum.longitude_deg, wd);
+  readKey(d, "altitude_m", datum.altitude_m, wd);
+  readKey(d, "frame", datum.frame, wd);
+  readKey(d, "x_bearing_deg", datum.x_bearing_deg, wd);
   datum.validate(wd);
   return datum;
 }
@@ -544,10 +542,10 @@ TrajectorySpec readTrajectory(const YAML::Node& traj, const std::string& name, c
   TrajectorySpec spec;
   spec.name = name;
   getVec2(traj, "start", spec.start, wt);
-  get(traj, "initial_heading_deg", spec.initial_heading_deg, wt);
-  get(traj, "change_x_m", spec.change_x_m, wt);
-  get(traj, "heading_change_deg", spec.heading_change_deg, wt);
-  get(traj, "end_x_m", spec.end_x_m, wt);
+  readKey(traj, "initial_heading_deg", spec.initial_heading_deg, wt);
+  readKey(traj, "change_x_m", spec.change_x_m, wt);
+  readKey(traj, "heading_change_deg", spec.heading_change_deg, wt);
+  readKey(traj, "end_x_m", spec.end_x_m, wt);
   return spec;
 }
 
@@ -556,9 +554,9 @@ ThesisReference readThesis(const YAML::Node& n, const std::string& wt) {
   ThesisReference r;
   if (!n) return r;
   checkKeys(n, wt, {"lbl_rmse_m", "uuv_rmse_m", "one_way_snr_6km_db"});
-  get(n, "lbl_rmse_m", r.lbl_rmse_m, wt);
-  get(n, "uuv_rmse_m", r.uuv_rmse_m, wt);
-  get(n, "one_way_snr_6km_db", r.one_way_snr_6km_db, wt);
+  readKey(n, "lbl_rmse_m", r.lbl_rmse_m, wt);
+  readKey(n, "uuv_rmse_m", r.uuv_rmse_m, wt);
+  readKey(n, "one_way_snr_6km_db", r.one_way_snr_6km_db, wt);
   return r;
 }
 
@@ -579,41 +577,41 @@ TrialSpec readTrial(const YAML::Node& t, std::size_t i, const TrialContext& x, s
             {"id", "configuration", "trajectory", "environment", "target_speed_kn", "uuv_speed_kn", "description",
              "thesis", "overrides"});
   TrialSpec spec;
-  if (!t["id"]) fail(where, "missing `id`");
-  get(t, "id", spec.id, where);
+  if (!t["id"]) configError(where, "missing `id`");
+  readKey(t, "id", spec.id, where);
   where += " (id " + std::to_string(spec.id) + ")";
-  if (!ids.insert(spec.id).second) fail(where, "duplicate id");
+  if (!ids.insert(spec.id).second) configError(where, "duplicate id");
   for (const char* k : {"configuration", "trajectory", "environment", "target_speed_kn", "uuv_speed_kn"}) {
-    if (!t[k]) fail(where, std::string("missing `") + k + "`");
+    if (!t[k]) configError(where, std::string("missing `") + k + "`");
   }
-  get(t, "configuration", spec.configuration_name, where);
-  get(t, "trajectory", spec.trajectory_name, where);
-  get(t, "environment", spec.environment_name, where);
-  get(t, "target_speed_kn", spec.target_speed_kn, where);
-  get(t, "uuv_speed_kn", spec.uuv_speed_kn, where);
+  readKey(t, "configuration", spec.configuration_name, where);
+  readKey(t, "trajectory", spec.trajectory_name, where);
+  readKey(t, "environment", spec.environment_name, where);
+  readKey(t, "target_speed_kn", spec.target_speed_kn, where);
+  readKey(t, "uuv_speed_kn", spec.uuv_speed_kn, where);
   TrackingMissionConfig c = x.defaults;
   c.trial_id = spec.id;
-  get(t, "description", c.description, where);
+  readKey(t, "description", c.description, where);
   const YAML::Node conf = x.world["configurations"][spec.configuration_name];
-  if (!conf) fail(where, "unknown configuration '" + spec.configuration_name + "'");
+  if (!conf) configError(where, "unknown configuration '" + spec.configuration_name + "'");
   c.sensor_positions = points(conf, x.world_file + ": configurations." + spec.configuration_name);
   const YAML::Node traj = x.world["trajectories"][spec.trajectory_name];
-  if (!traj) fail(where, "unknown trajectory '" + spec.trajectory_name + "'");
+  if (!traj) configError(where, "unknown trajectory '" + spec.trajectory_name + "'");
   c.trajectory = readTrajectory(traj, spec.trajectory_name, x.world_file + ": trajectories." + spec.trajectory_name);
   const YAML::Node env = x.world["environments"][spec.environment_name];
-  if (!env) fail(where, "unknown environment '" + spec.environment_name + "'");
+  if (!env) configError(where, "unknown environment '" + spec.environment_name + "'");
   applyAcoustics(env, c.acoustics, x.world_file + ": environments." + spec.environment_name);
   spec.thesis = readThesis(t["thesis"], where + ".thesis");
   applySections(x.root["overrides"], c, x.trials_file + ": overrides");
   applySections(t["overrides"], c, where + ".overrides");
-  if (!(spec.target_speed_kn > 0.0)) fail(where, "target_speed_kn must be > 0");
-  if (!(spec.uuv_speed_kn >= 0.0)) fail(where, "uuv_speed_kn must be >= 0");
+  if (!(spec.target_speed_kn > 0.0)) configError(where, "target_speed_kn must be > 0");
+  if (!(spec.uuv_speed_kn >= 0.0)) configError(where, "uuv_speed_kn must be >= 0");
   c.target_speed_mps = spec.target_speed_kn * kKnotMps;
   c.uuv_speed_mps = spec.uuv_speed_kn * kKnotMps;
   try {
     c.validate();
   } catch (const std::invalid_argument& e) {
-    fail(where, e.what());
+    configError(where, e.what());
   }
   spec.base = c;
   return spec;
@@ -623,13 +621,13 @@ TrialSpec readTrial(const YAML::Node& t, std::size_t i, const TrialContext& x, s
 TrialSet loadTrialsChain(const std::string& trials_file, std::vector<std::string>& chain) {
   enterChain(trials_file, chain);
   const YAML::Node root = loadFile(trials_file);
-  if (!root.IsMap()) fail(trials_file, "expected a map with `world` and `trials`");
+  if (!root.IsMap()) configError(trials_file, "expected a map with `world` and `trials`");
   checkKeys(root, trials_file, {"world", "trials", "base", "overrides", "environment_overrides"});
   if (root["base"]) return loadBasedTrials(root, trials_file, chain);
 
   TrialSet set;
   set.trials_file = trials_file;
-  if (!root["world"]) fail(trials_file, "missing `world`");
+  if (!root["world"]) configError(trials_file, "missing `world`");
   std::string world = vehicle_sims::valueAs<std::string>(root["world"], trials_file + ": world");
   if (world.empty() || world[0] != '/') world = dirOf(trials_file) + "/" + world;
   set.world_file = world;
@@ -642,7 +640,7 @@ TrialSet loadTrialsChain(const std::string& trials_file, std::vector<std::string
   applySections(w["defaults"], defaults, world + ": defaults");
 
   const YAML::Node trials = root["trials"];
-  if (!trials || !trials.IsSequence()) fail(trials_file, "`trials` must be a list");
+  if (!trials || !trials.IsSequence()) configError(trials_file, "`trials` must be a list");
   const TrialContext context{root, trials_file, w, world, defaults};
   std::set<int> ids;
   for (std::size_t i = 0; i < trials.size(); ++i) {
