@@ -169,7 +169,7 @@ SurveyMissionRos::SurveyMissionRos(const ros::NodeHandle& nh, const ros::NodeHan
       ros::VoidConstPtr(), hints_);
   footprint_pub_ = nh_.advertise<mrobot_msgs::TargetFootprint>("survey/footprint", 1, true);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("survey/markers", 1);
-  photo_pub_ = it.advertise("survey/photos", 10);
+  photo_pub_ = it.advertise("survey/photos", 10, true);  // latched: a late viewer sees the last photo
 
   if (lockstep_)
     setupLockstep();

@@ -10,7 +10,8 @@
  * comes from ~vehicle_names/{uav,usv,uuv}. In: <v>/odom (the vehicles' navigation solutions,
  * REP 105, through tf2 into map), <v>/waypoint_reached, <uuv>/range_fix,
  * <uav>/camera/image_raw (image_transport) and camera_info. Out: ~status, <v>/waypoint,
- * <usv>/cmd_heading, survey/{cna_ping, footprint, markers, photos, plan/<v>}.
+ * <usv>/cmd_heading, survey/{cna_ping, footprint, markers, photos, plan/<v>} (footprint and
+ * photos latched: a viewer that starts late sees the last one).
  *
  * ~lockstep (with vehicle_sims' sim_clock_node listing ~hold_client in ~lockstep_clients and
  * the simulators, camera and range channel in lockstep mode): the mission steps at the
