@@ -11,14 +11,14 @@
   <arg name="uuv_config" default="$(dirname)/../config/search/uuv1.yaml"/>
   <arg name="rate" default="20" doc="sim time runs this many times faster than real time (a ceiling with lockstep)"/>
   <arg name="lockstep" default="true" doc="the sim clock waits for mrobot's planning ticks (plans sent at the same sim time at any rate)"/>
-  <arg name="record" default="false"/>
+  <arg name="record" default="false" doc="true: record the mission to a bag (see bag, record_topics)"/>
   <arg name="bag" default="mrobot/search.bag" doc="record:=true writes here; a relative path is relative to ROS_HOME (~/.ros), where the recorder runs"/>
-  <arg name="rviz" default="false"/>
+  <arg name="rviz" default="false" doc="true: open rviz with the mission's view (its config in rviz/)"/>
   <arg name="autostart" default="true" doc="false: the mission waits for a goal on /mrobot/mission_control"/>
 
   <!-- what record:=true writes: everything replay and bag_report need, no /clock (replay makes
        its own); the camera stream only in camera mode -->
-  <arg name="record_topics" default="$(eval '/tf /tf_static /rosout mrobot/status uuv1/odom uuv1/ground_truth/odom uuv1/ground_truth/path uuv1/waypoints uuv1/waypoint_reached search/detections search/belief search/payout search/plan search/truth' + (' uuv1/camera/image_raw' if sensor == 'camera' else ''))"/>
+  <arg name="record_topics" default="$(eval '/tf /tf_static /rosout mrobot/status uuv1/odom uuv1/ground_truth/odom uuv1/ground_truth/path uuv1/waypoints uuv1/waypoint_reached search/detections search/belief search/payout search/plan search/truth' + (' uuv1/camera/image_raw' if sensor == 'camera' else ''))" doc="what record:=true records (a space-separated topic list)"/>
   <arg name="clock" default="true" doc="false: another launch (a second team) runs the one sim clock"/>
   <param name="/use_sim_time" value="true"/>
   <node if="$(arg clock)" pkg="vehicle_sims" type="sim_clock_node" name="sim_clock">

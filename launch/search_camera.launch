@@ -6,7 +6,7 @@
   <arg name="config" default="" doc="mission YAML (unused here; the grid comes from camera_search.yaml)"/>
   <arg name="overlay" default=""/>
   <arg name="env" default="snr3"/>
-  <arg name="seed" default="1"/>
+  <arg name="seed" default="1" doc="the mission's random seed (the same seed gives the same result in ROS and batch)"/>
   <arg name="image" default="uuv1/camera/image_raw"/>
   <!-- the downward camera: x along the optical axis (down), then the REP 103 optical frame -->
   <node pkg="tf2_ros" type="static_transform_publisher" name="uuv1_camera_tf"

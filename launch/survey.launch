@@ -15,10 +15,10 @@
 -->
 <launch>
   <arg name="target" default="barge"/>
-  <arg name="record" default="false"/>
+  <arg name="record" default="false" doc="true: record the mission to a bag (see bag, record_topics)"/>
   <arg name="rate" default="10"/>
   <arg name="bag" default="mrobot/survey.bag" doc="record:=true writes here; a relative path is relative to ROS_HOME (~/.ros), where the recorder runs"/>
-  <arg name="rviz" default="false"/>
+  <arg name="rviz" default="false" doc="true: open rviz with the mission's view (its config in rviz/)"/>
   <arg name="autostart" default="true" doc="false: the mission waits for a goal on /mrobot/mission_control"/>
   <arg name="image_transport" default="raw" doc="how mrobot takes the camera images: raw | compressed (JPEG, as over a radio link)"/>
   <arg name="usv_mode" default="adaptive"/>
@@ -37,7 +37,7 @@
 
   <!-- what record:=true writes: everything replay and bag_report need, no /clock (replay makes
        its own) and no raw camera stream (the photos are on /survey/photos) -->
-  <arg name="record_topics" default="/tf /tf_static /rosout mrobot/status survey/footprint survey/markers survey/photos survey/plan/uav survey/plan/usv survey/plan/uuv uav/odom uav/ground_truth/odom uav/ground_truth/path uav/waypoint uav/waypoint_reached usv/cmd_heading usv/odom usv/ground_truth/odom usv/ground_truth/path usv/waypoint usv/waypoint_reached uuv/odom uuv/ground_truth/odom uuv/ground_truth/path survey/cna_ping uuv/range_fix uuv/waypoint uuv/waypoint_reached"/>
+  <arg name="record_topics" default="/tf /tf_static /rosout mrobot/status survey/footprint survey/markers survey/photos survey/plan/uav survey/plan/usv survey/plan/uuv uav/odom uav/ground_truth/odom uav/ground_truth/path uav/waypoint uav/waypoint_reached usv/cmd_heading usv/odom usv/ground_truth/odom usv/ground_truth/path usv/waypoint usv/waypoint_reached uuv/odom uuv/ground_truth/odom uuv/ground_truth/path survey/cna_ping uuv/range_fix uuv/waypoint uuv/waypoint_reached" doc="what record:=true records (a space-separated topic list)"/>
 
   <arg name="clock" default="true" doc="false: another launch (a second team) runs the one sim clock"/>
   <param name="/use_sim_time" value="true"/>

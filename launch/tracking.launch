@@ -4,14 +4,14 @@
 <launch>
   <arg name="trial" default="1" doc="trial id of config/tracking/trials.yaml (0-37)"/>
   <arg name="solution" default="uuv" doc="uuv (3 mobile UUVs) | lbl (fixed beacons) | both (side by side)"/>
-  <arg name="seed" default="1"/>
+  <arg name="seed" default="1" doc="the mission's random seed (the same seed gives the same result in ROS and batch)"/>
   <arg name="trials_file" default="" doc="trials YAML (default: the shipped config/tracking/trials.yaml)"/>
   <arg name="max_duration_s" default="0" doc="stop the mission earlier than the trial's end (0 = trial's)"/>
   <arg name="rate" default="20" doc="sim time runs at most this many times faster than real time"/>
   <arg name="lockstep" default="true" doc="the sim clock waits for the mission's events (result independent of the rate)"/>
-  <arg name="record" default="false"/>
+  <arg name="record" default="false" doc="true: record the mission to a bag (see bag, record_topics)"/>
   <arg name="bag" default="mrobot/tracking.bag" doc="record:=true writes here; a relative path is relative to ROS_HOME (~/.ros), where the recorder runs"/>
-  <arg name="rviz" default="false"/>
+  <arg name="rviz" default="false" doc="true: open rviz with the mission's view (its config in rviz/)"/>
   <arg name="autostart" default="true" doc="false: the mission waits for a goal on /mrobot/mission_control"/>
   <arg name="uuv" value="$(eval solution in ('uuv', 'both'))"/>
   <arg name="lbl" value="$(eval solution in ('lbl', 'both'))"/>
@@ -23,7 +23,7 @@
        bag_report scores the estimate against it) -->
   <arg name="record_topics" default="$(eval '/tf /tf_static /rosout target/ground_truth/odom target/ground_truth/path tracking/scenario_start'
       + (' mrobot/status uuv1/ground_truth/path uuv2/ground_truth/path uuv3/ground_truth/path uuv1/waypoints uuv2/waypoints uuv3/waypoints uuv1/ranges tracking/estimate tracking/estimate_pose tracking/particles tracking/payout tracking/markers tracking/estimate_path' if uuv else '')
-      + ((' mrobot_lbl/status lbl/ranges tracking_lbl/estimate tracking_lbl/estimate_pose tracking_lbl/estimate_path tracking_lbl/markers') if (lbl and uuv) else (' mrobot/status lbl/ranges tracking/estimate tracking/estimate_pose tracking/estimate_path tracking/markers' if lbl else '')))"/>
+      + ((' mrobot_lbl/status lbl/ranges tracking_lbl/estimate tracking_lbl/estimate_pose tracking_lbl/estimate_path tracking_lbl/markers') if (lbl and uuv) else (' mrobot/status lbl/ranges tracking/estimate tracking/estimate_pose tracking/estimate_path tracking/markers' if lbl else '')))" doc="what record:=true records (a space-separated topic list)"/>
   <!-- Namespaces: every topic, service and the clock's lockstep barrier (sim_clock/hold) are
        relative, so the mission runs inside <group ns="team1"> (with /tf and /tf_static remapped
        to /team1/tf, /team1/tf_static for a tf tree of its own; a relative target would be

@@ -189,7 +189,8 @@ def check_bag(bag, status, mission, rows):
         for v, d_rep in sorted(reported.items()):
             t, x, y, z = nav_series(bag, v)
             d = float(np.sum(np.sqrt(np.diff(x) ** 2 + np.diff(y) ** 2 + np.diff(z) ** 2))) if len(x) > 1 else 0.0
-            rows.append(("%s distance from the recorded poses / reported [m]" % v, "%.2f / %.2f" % (d, d_rep)))
+            rows.append(("%s distance from its own recorded poses (3-D) / reported [m]" % v,
+                         "%.2f / %.2f" % (d, d_rep)))
             if abs(d - d_rep) > max(0.01 * d_rep, 0.05):
                 fails.append("survey %s distance recomputed %.2f m vs reported %.2f m" % (v, d, d_rep))
     return fails
@@ -235,7 +236,7 @@ def main():
         if len(x):
             ax.plot(x, y, label=v)
             ax.plot(x[-1], y[-1], "o", color=ax.lines[-1].get_color())
-            rows.append(("%s distance travelled [m]" % v, "%.1f" % path_length(x, y)))
+            rows.append(("%s distance travelled, true horizontal path [m]" % v, "%.1f" % path_length(x, y)))
     if mission == "tracking":
         est = [(m.header.stamp.to_sec(), m.position.x, m.position.y)
                for _, m, _ in bag.read_messages(topics=["/tracking/estimate"])]

@@ -17,6 +17,11 @@ source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
 [ $# -ge 2 ] || { sed -n '2,8p' "$0"; exit 2; }
 config="$(readlink -f "$1")"; prefix="$2"; wait_s="${3:-15}"; count="${4:-1}"; interval="${5:-5}"
 [ -f "$config" ] || { echo "rviz_snapshot: no such rviz config: $config" >&2; exit 2; }
+# rviz would only show "Could not contact ROS master" (and this script wait minutes for its view)
+rosnode list > /dev/null 2>&1 || {
+  echo "rviz_snapshot: no ROS master at ${ROS_MASTER_URI:-http://localhost:11311}: start the mission (or rosbag play --clock) first" >&2
+  exit 2
+}
 mkdir -p "$(dirname "$prefix")"
 command -v Xvfb >/dev/null && command -v import >/dev/null || bash "$MROBOT_WS/scripts/setup.sh"
 
@@ -61,7 +66,7 @@ if ! wait_view "$ready_s"; then
   wait_view "$ready_s" || echo "rviz_snapshot: rviz still shows no 3D view; taking the snapshot anyway" >&2
 fi
 rm -f "${prefix}.probe.png"
-[ -n "${MROBOT_RVIZ_READY_FILE:-}" ] && touch "$MROBOT_RVIZ_READY_FILE"
+if [ -n "${MROBOT_RVIZ_READY_FILE:-}" ]; then touch "$MROBOT_RVIZ_READY_FILE"; fi
 if [ -n "${MROBOT_RVIZ_GO_FILE:-}" ]; then
   t0=$SECONDS
   while [ ! -e "$MROBOT_RVIZ_GO_FILE" ]; do
@@ -75,5 +80,6 @@ for k in $(seq "$count"); do
   kill -0 "$rviz_pid" 2>/dev/null || { echo "rviz_snapshot: rviz died, see ${prefix}.rviz.log" >&2; exit 1; }
   import -window root "$out"
   echo "rviz_snapshot: wrote $out"
-  [ "$k" -lt "$count" ] && sleep "$interval"
+  if [ "$k" -lt "$count" ]; then sleep "$interval"; fi
 done
+exit 0

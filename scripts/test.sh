@@ -84,6 +84,10 @@ echo "test: install space (the build installed into a temporary prefix, a missio
 echo "install/install_space.xml" >> "$results/expected.txt"
 python3 scripts/test_install.py --junit "$results/install/install_space.xml" > build/last_install_test.log 2>&1 \
   || echo "test: the install-space test FAILED, see build/last_install_test.log"
+echo "test: the catkin-tools build (every package in its own CMake project, as the README's catkin build)"
+echo "catkin_tools/catkin_tools.xml" >> "$results/expected.txt"
+python3 test/scripts/test_catkin_tools.py "$results/catkin_tools/catkin_tools.xml" > build/last_catkin_tools_test.log 2>&1 \
+  || echo "test: the catkin-tools build test FAILED, see build/last_catkin_tools_test.log and build/last_catkin_tools_build.log"
 set -e
 # a failed mission test shows as its failed cases (or its missing result file) in the summary
 [ $ctest_rc -eq 0 ] || echo "test: a mission rostest failed, see build/last_missions.log"

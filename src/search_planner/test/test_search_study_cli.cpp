@@ -103,6 +103,38 @@ TEST(SearchStudyCli, PathIsNeverShellParsed) {
   EXPECT_TRUE(exists(out + "/runs.csv")) << r.out;
 }
 
+TEST(SearchStudyCli, MergeCarriesThePathFiguresOfShardZero) {
+  // paths.csv and payout_map.csv are written once per study (by shard 0): the merged directory
+  // holds the same files as one unsharded run
+  const std::string dir = ::testing::TempDir();
+  const std::vector<std::string> common = {"--study", "paths", "--seeds", "1", "--no-plots", "--threads", "1"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = common;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  ASSERT_EQ(run(with({"--out", dir + "/sp_full"})).code, 0);
+  ASSERT_EQ(run(with({"--out", dir + "/sp_s0", "--shard", "0/2"})).code, 0);
+  ASSERT_EQ(run(with({"--out", dir + "/sp_s1", "--shard", "1/2"})).code, 0);
+  const Result m = run({"--merge", dir + "/sp_s1", dir + "/sp_s0", "--out", dir + "/sp_merged"});
+  ASSERT_EQ(m.code, 0) << m.out;
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  for (const std::string f : {"paths.csv", "payout_map.csv"}) {
+    const std::string full = slurp(dir + "/sp_full/" + f);
+    EXPECT_FALSE(full.empty()) << f;
+    EXPECT_EQ(slurp(dir + "/sp_merged/" + f), full) << f;
+  }
+  // the same figure twice (two shard-0 outputs) is refused, named
+  const Result twice = run({"--merge", dir + "/sp_s0", dir + "/sp_full", "--out", dir + "/sp_twice"});
+  EXPECT_NE(twice.code, 0) << twice.out;
+  EXPECT_NE(twice.out.find("paths.csv in more than one directory"), std::string::npos) << twice.out;
+}
+
 TEST(SearchStudyCli, ShardsMergeToTheUnshardedTable) {
   const std::string dir = ::testing::TempDir();
   const std::vector<std::string> common = {"--study", "compare",    "--env",     "snr3", "--seeds",

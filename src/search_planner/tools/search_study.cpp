@@ -55,9 +55,13 @@ const char* kRunsHeader =
     "episodes,unconverged_goals,looping_policies,q_plans_flown\n";
 const char* kTsHeader = "job,study,env,planner,seed,reward_gain,gamma,t_norm,info_bits\n";
 
-/// --merge: concatenates the shard directories' CSVs in job order.
+/// --merge: concatenates the shard directories' per-job CSVs in job order, and copies the path
+/// figures' CSVs from the shard that wrote them.
 int merge(const std::vector<std::string>& dirs, const std::string& out) {
+  for (const auto& d : dirs)
+    if (!fs::is_directory(d)) throw std::invalid_argument("--merge: " + d + " is not a directory");
   fs::create_directories(out);
+  bool merged = false;
   for (const std::string name : {"runs.csv", "timeseries.csv"}) {
     std::multimap<std::uint64_t, std::string> rows;
     std::string header;
@@ -85,16 +89,31 @@ int merge(const std::vector<std::string>& dirs, const std::string& out) {
         rows.emplace(job, line);
       }
     }
-    if (!any) {
-      if (name == std::string("runs.csv")) throw std::invalid_argument("--merge: no runs.csv in the given directories");
-      continue;
-    }
+    if (!any) continue;
+    merged = true;
     vehicle_sims::AtomicFile csv(out + "/" + name);
     csv.os() << header << '\n';
     for (const auto& kv : rows) csv.os() << kv.second << '\n';
     csv.commit();
     std::cout << "wrote " << out << "/" << name << " (" << rows.size() << " rows)\n";
   }
+  // The path figures' CSVs are not per job: shard 0 writes them (once for the whole study).
+  for (const std::string name : {"paths.csv", "payout_map.csv"}) {
+    std::vector<std::string> found;
+    for (const auto& d : dirs)
+      if (fs::exists(d + "/" + name)) found.push_back(d + "/" + name);
+    if (found.empty()) continue;
+    if (found.size() > 1)
+      throw std::invalid_argument("--merge: " + name + " in more than one directory (" + found[0] + ", " + found[1] +
+                                  "): only shard 0 writes it");
+    std::ifstream in(found[0], std::ios::binary);
+    vehicle_sims::AtomicFile csv(out + "/" + name);
+    csv.os() << in.rdbuf();
+    csv.commit();
+    std::cout << "wrote " << out << "/" << name << " (from " << found[0] << ")\n";
+    merged = true;
+  }
+  if (!merged) throw std::invalid_argument("--merge: no runs.csv or paths.csv in the given directories");
   return 0;
 }
 

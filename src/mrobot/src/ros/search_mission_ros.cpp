@@ -59,6 +59,7 @@ SearchMissionRos::SearchMissionRos(const ros::NodeHandle& nh, const ros::NodeHan
   } catch (const std::exception& e) {
     fault_ = e.what();
     ROS_ERROR_STREAM_NAMED("search", "mrobot search: rejected configuration: " << fault_);
+    publishStatus(ros::Time::now(), "FAULT", "configuration rejected: " + fault_);  // at once, latched
   }
   // relative names: the mission runs inside any namespace (the vehicle's name from ~vehicle)
   const std::string& v = params_.vehicle;

@@ -73,6 +73,10 @@ TrackingMissionRos::TrackingMissionRos(const ros::NodeHandle& nh, const ros::Nod
     fault_ = e.what();
     lead_.reset();
     ROS_ERROR_STREAM_NAMED("tracking", "mrobot tracking: rejected configuration: " << fault_);
+    // at once (latched), not at the first tick: the world's nodes may have rejected the same
+    // file, and the clock then waits for them (~lockstep_timeout_s) before it ticks
+    publishStatus(ros::Time::now(), "FAULT", "configuration rejected: " + fault_);
+    if (lockstep_) publishHold(ros::TIME_MAX);
   }
   double period_s = 1.0;
   params.get("timer_period_s", &period_s);
