@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Renders what rviz shows to PNG files, headless (Xvfb), for a live mission or a bag replay.
-# A ROS master must be running (ROS_MASTER_URI) with the mission or `rosbag play --clock`.
+# A ROS master must be running (ROS_MASTER_URI) with the mission or `rosbag play --clock`
+# (without one within MROBOT_RVIZ_MASTER_WAIT_S, default 20 s, it stops with exit 2).
 #
 # Usage: scripts/rviz_snapshot.sh CONFIG.rviz OUT_PREFIX [WAIT_S] [COUNT] [INTERVAL_S]
 #   waits WAIT_S wall seconds after rviz started (default 15), then writes COUNT (default 1)
@@ -17,11 +18,16 @@ source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
 [ $# -ge 2 ] || { sed -n '2,8p' "$0"; exit 2; }
 config="$(readlink -f "$1")"; prefix="$2"; wait_s="${3:-15}"; count="${4:-1}"; interval="${5:-5}"
 [ -f "$config" ] || { echo "rviz_snapshot: no such rviz config: $config" >&2; exit 2; }
-# rviz would only show "Could not contact ROS master" (and this script wait minutes for its view)
-rosnode list > /dev/null 2>&1 || {
-  echo "rviz_snapshot: no ROS master at ${ROS_MASTER_URI:-http://localhost:11311}: start the mission (or rosbag play --clock) first" >&2
-  exit 2
-}
+# rviz would only show "Could not contact ROS master" (and this script wait minutes for its
+# view): a master that is starting gets MROBOT_RVIZ_MASTER_WAIT_S (default 20) wall seconds
+t_master=$SECONDS
+until rosnode list > /dev/null 2>&1; do
+  if [ $((SECONDS - t_master)) -ge "${MROBOT_RVIZ_MASTER_WAIT_S:-20}" ]; then
+    echo "rviz_snapshot: no ROS master at ${ROS_MASTER_URI:-http://localhost:11311}: start the mission (or rosbag play --clock) first" >&2
+    exit 2
+  fi
+  sleep 0.5
+done
 mkdir -p "$(dirname "$prefix")"
 command -v Xvfb >/dev/null && command -v import >/dev/null || bash "$MROBOT_WS/scripts/setup.sh"
 
