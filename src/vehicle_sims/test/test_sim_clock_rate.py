@@ -36,15 +36,16 @@ class SimClockRateTest(unittest.TestCase):
         self.assertLess(ratio, rospy.get_param("~ratio_max"), "the clock runs faster than its rate")
         with lock:
             stamps = [s for _, s in samples]
-        # /clock is latched: on connecting, the latched tick can arrive beside the same tick
-        # published at that moment, so the first two stamps may be equal; after that, strictly
-        # increasing
-        self.assertGreaterEqual(stamps[1], stamps[0], "clock went backwards")
+        # /clock is latched: on connecting, the latched tick can arrive beside the tick published
+        # at that moment, in either order (roscpp queues the latched message to a new link while
+        # the publisher may already be writing the next tick to it), so the first two stamps may
+        # be equal or one step apart either way; after that, strictly increasing
+        step = rospy.get_param("~step_s")
+        self.assertGreaterEqual(stamps[1], stamps[0] - step - 1e-9, "clock went backwards")
         self.assertTrue(all(b > a for a, b in zip(stamps[1:], stamps[2:])), "clock not strictly increasing")
 
         # The clock stops at max_duration_s (wait for silence).
         max_d = rospy.get_param("~max_duration_s")
-        step = rospy.get_param("~step_s")
         deadline = time.time() + 40.0
         last_n = -1
         while time.time() < deadline:

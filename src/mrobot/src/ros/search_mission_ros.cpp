@@ -267,7 +267,9 @@ void SearchMissionRos::tick() {
     current_cell = current_cell_;
   }
   bool changed = applyDetections(batch, current_cell, now);
-  if (!have_odom && plans_sent_ == 0) {
+  // The first plan waits for the vehicle's odometry and for its sensor's detections link: a
+  // look reported before the link is up would be lost, and the segment could not go on.
+  if ((!have_odom || detection_sub_.getNumPublishers() == 0) && plans_sent_ == 0) {
     state_ = "WAIT_FOR_VEHICLE";
   } else if (mission_->finished()) {
     state_ = "COMPLETE";

@@ -13,6 +13,8 @@
  * works at sim times k * ~timer_period_s and lets the clock run only to the next one, so a plan
  * that takes wall time to compute (a replan, the first plan) is sent at the same sim time at
  * any clock rate, and no sim time passes while it is computed: the rate is a ceiling.
+ * The first plan waits (state WAIT_FOR_VEHICLE) for the vehicle's odometry and for a
+ * publisher on search/detections, so that no look is reported before the link is up.
  */
 #include "vehicle_sims/ros/clock_hold.h"
 #include <deque>
