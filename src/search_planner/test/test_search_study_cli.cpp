@@ -24,6 +24,20 @@ bool exists(const std::string& p) {
   struct stat s;
   return ::stat(p.c_str(), &s) == 0;
 }
+/** The whole file as a string ("" when it cannot be read). */
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/** `common` followed by `extra`: one shard's or the full run's command line. */
+std::vector<std::string> with(std::vector<std::string> common, const std::vector<std::string>& extra) {
+  common.insert(common.end(), extra.begin(), extra.end());
+  return common;
+}
+
 }  // namespace
 
 TEST(SearchStudyCli, BadValuesAreNamedErrors) {
@@ -108,22 +122,11 @@ TEST(SearchStudyCli, MergeCarriesThePathFiguresOfShardZero) {
   // holds the same files as one unsharded run
   const std::string dir = ::testing::TempDir();
   const std::vector<std::string> common = {"--study", "paths", "--seeds", "1", "--no-plots", "--threads", "1"};
-  auto with = [&](std::vector<std::string> extra) {
-    std::vector<std::string> a = common;
-    a.insert(a.end(), extra.begin(), extra.end());
-    return a;
-  };
-  ASSERT_EQ(run(with({"--out", dir + "/sp_full"})).code, 0);
-  ASSERT_EQ(run(with({"--out", dir + "/sp_s0", "--shard", "0/2"})).code, 0);
-  ASSERT_EQ(run(with({"--out", dir + "/sp_s1", "--shard", "1/2"})).code, 0);
+  ASSERT_EQ(run(with(common, {"--out", dir + "/sp_full"})).code, 0);
+  ASSERT_EQ(run(with(common, {"--out", dir + "/sp_s0", "--shard", "0/2"})).code, 0);
+  ASSERT_EQ(run(with(common, {"--out", dir + "/sp_s1", "--shard", "1/2"})).code, 0);
   const Result m = run({"--merge", dir + "/sp_s1", dir + "/sp_s0", "--out", dir + "/sp_merged"});
   ASSERT_EQ(m.code, 0) << m.out;
-  auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
   for (const std::string f : {"paths.csv", "payout_map.csv"}) {
     const std::string full = slurp(dir + "/sp_full/" + f);
     EXPECT_FALSE(full.empty()) << f;
@@ -139,26 +142,15 @@ TEST(SearchStudyCli, ShardsMergeToTheUnshardedTable) {
   const std::string dir = ::testing::TempDir();
   const std::vector<std::string> common = {"--study", "compare",    "--env",     "snr3", "--seeds",
                                            "2",       "--no-plots", "--threads", "1"};
-  auto with = [&](std::vector<std::string> extra) {
-    std::vector<std::string> a = common;
-    a.insert(a.end(), extra.begin(), extra.end());
-    return a;
-  };
-  ASSERT_EQ(run(with({"--out", dir + "/ss_full"})).code, 0);
-  ASSERT_EQ(run(with({"--out", dir + "/ss_s0", "--shard", "0/2"})).code, 0);
-  ASSERT_EQ(run(with({"--out", dir + "/ss_s1", "--shard", "1/2"})).code, 0);
+  ASSERT_EQ(run(with(common, {"--out", dir + "/ss_full"})).code, 0);
+  ASSERT_EQ(run(with(common, {"--out", dir + "/ss_s0", "--shard", "0/2"})).code, 0);
+  ASSERT_EQ(run(with(common, {"--out", dir + "/ss_s1", "--shard", "1/2"})).code, 0);
   // a study option beside --merge would be ignored: it is refused, named
   const Result bad = run({"--merge", dir + "/ss_s1", dir + "/ss_s0", "--out", dir + "/ss_bad", "--reward-gain", "-1"});
   EXPECT_EQ(bad.code, 2) << bad.out;
   EXPECT_NE(bad.out.find("--reward-gain: does not apply with --merge"), std::string::npos) << bad.out;
   const Result m = run({"--merge", dir + "/ss_s1", dir + "/ss_s0", "--out", dir + "/ss_merged"});
   ASSERT_EQ(m.code, 0) << m.out;
-  auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
   const std::string full = slurp(dir + "/ss_full/runs.csv");
   EXPECT_FALSE(full.empty());
   EXPECT_EQ(slurp(dir + "/ss_merged/runs.csv"), full);
